@@ -1,0 +1,3 @@
+"""kauthpy: task-and-motion planning on Kautham's file formats."""
+
+__version__ = "0.1.0"

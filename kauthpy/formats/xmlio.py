@@ -1,0 +1,125 @@
+"""Safe XML reading and typed access to elements, with errors that name file, line and element."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+from lxml import etree
+
+from ..errors import FormatError, MissingFileError
+
+_MAX_BYTES = 64 * 1024 * 1024
+# Kautham's Tiago files declare version="1" (sic); pugixml accepts it, libxml2 does not.
+_BAD_VERSION = re.compile(rb'^(\s*<\?xml[^>]*?version\s*=\s*["\'])1(["\'])')
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
+                           dtd_validation=False, huge_tree=False, remove_comments=True,
+                           remove_pis=True)
+
+
+def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
+    """Parse XML bytes safely (no DTD entities, no network) and return the root element."""
+    data = _BAD_VERSION.sub(rb"\g<1>1.0\g<2>", data, count=1)
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        line = exc.lineno or None
+        msg = exc.msg or str(exc)
+        raise FormatError(f"malformed XML: {msg}", file=file, line=line) from None
+    if root is None:
+        raise FormatError("empty XML document", file=file)
+    dtd = root.getroottree().docinfo.internalDTD
+    if dtd is not None and list(dtd.iterentities()):
+        raise FormatError("XML entity declarations are not allowed (they are never expanded)",
+                          file=file, line=1)
+    return root
+
+
+def parse_xml(path: str | Path, what: str = "XML file") -> etree._Element:
+    """Read and safely parse an XML file, raising clear errors for missing or malformed files."""
+    p = Path(path)
+    if not p.is_file():
+        raise MissingFileError(f"{what} not found", file=str(p))
+    size = p.stat().st_size
+    if size > _MAX_BYTES:
+        raise FormatError(f"{what} is {size} bytes, larger than the {_MAX_BYTES} allowed", file=str(p))
+    return parse_xml_bytes(p.read_bytes(), str(p))
+
+
+def tag(el) -> str:
+    """Return the local tag name of an element ('' for comments and entities)."""
+    t = el.tag
+    return t if isinstance(t, str) else ""
+
+
+def children(el, name: str | None = None) -> list:
+    """Return the element children of `el`, optionally only those with tag `name`."""
+    return [c for c in el if isinstance(c.tag, str) and (name is None or c.tag == name)]
+
+
+def child(el, name: str):
+    """Return the first child called `name`, or None."""
+    for c in el:
+        if c.tag == name:
+            return c
+    return None
+
+
+def to_float(text: str | None, *, file: str, el, what: str) -> float:
+    """Parse a finite float, or raise FormatError naming the element and what was found."""
+    try:
+        value = float(text)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise FormatError(f"{what}: expected a number, found {text!r}", file=file,
+                          line=el.sourceline, element=tag(el)) from None
+    if not math.isfinite(value):
+        raise FormatError(f"{what}: expected a finite number, found {text!r}", file=file,
+                          line=el.sourceline, element=tag(el))
+    return value
+
+
+def attr_float(el, name: str, default: float | None, *, file: str) -> float:
+    """Return attribute `name` of `el` as a float; `default` when absent (None: required)."""
+    text = el.get(name)
+    if text is None or (text.strip() == "" and default is not None):
+        if default is None:
+            raise FormatError(f"missing attribute '{name}'", file=file, line=el.sourceline,
+                              element=tag(el))
+        return default
+    return to_float(text.strip(), file=file, el=el, what=f"attribute '{name}'")
+
+
+def attr_str(el, name: str, *, file: str, default: str | None = None) -> str:
+    """Return attribute `name` as text; raise when it is required and absent or empty."""
+    text = el.get(name)
+    if text is None or text.strip() == "":
+        if default is None:
+            raise FormatError(f"missing attribute '{name}'", file=file, line=el.sourceline,
+                              element=tag(el))
+        return default
+    return text.strip()
+
+
+def text_floats(el, *, file: str, what: str | None = None) -> list[float]:
+    """Parse the whitespace-separated numbers of an element's text."""
+    text = (el.text or "").split()
+    what = what or f"<{tag(el)}> text"
+    return [to_float(t, file=file, el=el, what=what) for t in text]
+
+
+def attr_bool(el, name: str, default: bool, *, file: str) -> bool:
+    """Return a boolean attribute ('true'/'false'/'1'/'0')."""
+    text = el.get(name)
+    if text is None:
+        return default
+    t = text.strip().lower()
+    if t in ("true", "1", "yes"):
+        return True
+    if t in ("false", "0", "no"):
+        return False
+    raise FormatError(f"attribute '{name}': expected true or false, found {text!r}", file=file,
+                      line=el.sourceline, element=tag(el))

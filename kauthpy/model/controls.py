@@ -1,0 +1,168 @@
+"""Kautham's control-set abstraction: controls c ∈ [0,1]^p → normalized DOF parameters → poses and joints.
+
+p_i = o_i + Σ_k K_ik (c_k − 0.5) per body (6 base parameters X Y Z X1 X2 X3, then one per link);
+the base block becomes an SE3 pose in the Home frame (Kuffner's quaternion map), the link block
+joint values within the (soft) limits.  See kautham-formats.md §2.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ControlError
+from ..formats.controls_xml import ControlSetSpec
+from .body import SE3_DOFS, Body
+from .se3 import quat_mul, quat_to_matrix
+
+
+@dataclass
+class ControlSet:
+    """A control matrix and offsets over a list of bodies (all robots, or all obstacles)."""
+
+    names: list[str]
+    bodies: list[Body]
+    K: list[np.ndarray]            # per body (6+n, p)
+    offsets: list[np.ndarray]      # per body (6+n,)
+    se3: list[bool]                # does this control set move the body's base
+    file: str | None = None
+
+    @property
+    def size(self) -> int:
+        return len(self.names)
+
+    def check(self, controls, what: str = "control vector") -> np.ndarray:
+        """Validate a control vector: right length, finite, within [0,1]."""
+        try:
+            c = np.asarray(controls, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise ControlError(f"{what}: expected {self.size} numbers, found {controls!r}",
+                               file=self.file) from None
+        if c.size != self.size:
+            raise ControlError(f"{what}: expected {self.size} values (controls: "
+                               f"{', '.join(self.names)}), found {c.size}", file=self.file)
+        if not np.all(np.isfinite(c)):
+            raise ControlError(f"{what}: values must be finite numbers, found {c.tolist()}",
+                               file=self.file)
+        bad = np.nonzero((c < 0.0) | (c > 1.0))[0]
+        if bad.size:
+            i = int(bad[0])
+            raise ControlError(f"{what}: control '{self.names[i]}' = {c[i]} is outside [0, 1]",
+                               file=self.file)
+        return c
+
+    def params(self, c: np.ndarray) -> list[np.ndarray]:
+        """Normalized DOF parameters of every body."""
+        d = np.asarray(c, dtype=float) - 0.5
+        return [o + k @ d for k, o in zip(self.K, self.offsets)]
+
+    def within_bounds(self, c: np.ndarray) -> bool:
+        """True when every used parameter is in [0,1] (Kautham's `getwithinbounds`)."""
+        for p, se3 in zip(self.params(c), self.se3):
+            used = p if se3 else p[6:]
+            if used.size and (used.min() < 0.0 or used.max() > 1.0):
+                return False
+        return True
+
+    def body_states(self, c: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(base pose 7, joint values n) of every body for controls `c`."""
+        out = []
+        for body, p, se3 in zip(self.bodies, self.params(c), self.se3):
+            pose = base_pose(body, p[:6]) if se3 else body.home.copy()
+            out.append((pose, body.joint_values(p[6:])))
+        return out
+
+    def conf(self, c: np.ndarray) -> np.ndarray:
+        """Kautham Conf row: per body 7 base numbers (if SE3-enabled) then all n joint values."""
+        parts = []
+        for (pose, joints), se3 in zip(self.body_states(c), self.se3):
+            if se3:
+                parts.append(pose)
+            parts.append(joints)
+        return np.concatenate(parts) if parts else np.zeros(0)
+
+    def index(self, name: str) -> int:
+        """Column of the control called `name`, or -1."""
+        return self.names.index(name) if name in self.names else -1
+
+
+def base_pose(body: Body, p6: np.ndarray) -> np.ndarray:
+    """World base pose of normalized base parameters X Y Z X1 X2 X3 (Robot::deNormalizeSE3)."""
+    rng = body.home_limits()
+    local = p6[:3] * (rng[:, 1] - rng[:, 0]) + rng[:, 0]
+    u1, u2, u3 = p6[3], p6[4], p6[5]
+    if u1 < 0.0 or u1 > 1.0:
+        q_local = np.full(4, math.nan)
+    else:
+        a, b = math.sqrt(u1), math.sqrt(1.0 - u1)
+        q_local = np.array([math.sin(2 * math.pi * u2) * a, math.cos(2 * math.pi * u2) * a,
+                            math.sin(math.pi * u3) * b, math.cos(math.pi * u3) * b])
+    pos = body.home[:3] + quat_to_matrix(body.home[3:]) @ local
+    q = quat_mul(body.home[3:], q_local)
+    n = np.linalg.norm(q)
+    return np.concatenate([pos, q / n if n > 0 else q])
+
+
+def _resolve(bodies: list[Body], owner: str, dof: str, spec_file: str, line: int) -> tuple[int, int]:
+    names = [b.name for b in bodies]
+    if owner not in names:
+        raise ControlError(f"unknown owner '{owner}' in DOF '{owner}/{dof}' (known: "
+                           f"{', '.join(names)})", file=spec_file, line=line, element="DOF")
+    bi = names.index(owner)
+    dofs = bodies[bi].dof_names
+    if dof not in dofs:
+        raise ControlError(f"'{owner}' has no DOF '{dof}' (expected one of X Y Z X1 X2 X3 or a link "
+                           f"name: {', '.join(dofs[6:]) or 'none'})", file=spec_file, line=line,
+                           element="DOF")
+    return bi, dofs.index(dof)
+
+
+def from_spec(spec: ControlSetSpec, bodies: list[Body], keep_se3: list[bool] | None = None) -> ControlSet:
+    """Build a ControlSet from a parsed .cntr file over `bodies`.
+
+    `keep_se3` carries the previous SE3 flags when control files are swapped at run time: Kautham
+    clears the flag of the first body only, so the others keep theirs.
+    """
+    p = len(spec.controls)
+    K = [np.zeros((6 + b.dof, p)) for b in bodies]
+    offsets = [np.full(6 + b.dof, 0.5) for b in bodies]
+    se3 = [False] * len(bodies)
+    if keep_se3:
+        se3 = [False] + list(keep_se3[1:len(bodies)])
+    for ref in spec.offsets:
+        bi, di = _resolve(bodies, ref.owner, ref.dof, spec.file, ref.line)
+        offsets[bi][di] = ref.value
+        se3[bi] |= di < 6
+    for k, ctrl in enumerate(spec.controls):
+        for ref in ctrl.dofs:
+            bi, di = _resolve(bodies, ref.owner, ref.dof, spec.file, ref.line)
+            K[bi][di, k] = ctrl.eig * ref.value
+            se3[bi] |= di < 6
+    return ControlSet(spec.names, bodies, K, offsets, se3, spec.file)
+
+
+def default_controls(bodies: list[Body]) -> ControlSet:
+    """Kautham's default controls when no robot control file is given (§2.6)."""
+    cols: list[tuple[int, int, str]] = []
+    for bi, b in enumerate(bodies):
+        for a, axis in enumerate("XYZ"):
+            if b.limits[a, 0] != b.limits[a, 1]:
+                cols.append((bi, a, f"{b.name}/{axis}"))
+        for a in (3, 4, 5):
+            cols.append((bi, a, f"{b.name}/{SE3_DOFS[a]}"))
+        for j, link in enumerate(b.model.links[1:]):
+            if link.movable:
+                cols.append((bi, 6 + j, f"{b.name}/{link.name}"))
+    K = [np.zeros((6 + b.dof, len(cols))) for b in bodies]
+    for k, (bi, di, _) in enumerate(cols):
+        K[bi][di, k] = 1.0
+    return ControlSet([c[2] for c in cols], bodies, K, [np.full(6 + b.dof, 0.5) for b in bodies],
+                      [True] * len(bodies), None)
+
+
+def fixed_controls(bodies: list[Body]) -> ControlSet:
+    """No control at all: every body at its Home, joints at mid-range (offsets 0.5)."""
+    return ControlSet([], bodies, [np.zeros((6 + b.dof, 0)) for b in bodies],
+                      [np.full(6 + b.dof, 0.5) for b in bodies], [False] * len(bodies), None)
