@@ -1,0 +1,69 @@
+"""Solve a Kautham problem's query and write the path as a Kautham task file."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ...errors import KauthpyError, NoSolutionError
+from ..options import add_json, add_models, parse_params
+
+
+def add_arguments(p) -> None:
+    p.add_argument("problem", help="Kautham problem file (.xml)")
+    p.add_argument("-o", "--output", help="task file to write (one <Transit> of <Conf> rows)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    p.add_argument("--seed", type=int, default=None, help="random seed (same seed, same path)")
+    p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help='planner parameter override, e.g. --param "Range=0.1" (repeatable)')
+    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
+                   help="planning time limit (default: the file's _Max Planning Time)")
+    p.add_argument("--resolution", choices=("default", "kautham"), default="default",
+                   help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    add_models(p)
+    add_json(p)
+
+
+def run(args) -> int:
+    from ...formats.taskfile_xml import Segment, TaskFile, write_taskfile
+    from ...model.problem import load_problem
+    from ...planning import plan
+
+    out = Path(args.output) if args.output else None
+    if out is not None and out.exists() and not args.force:
+        raise KauthpyError(f"{out} exists; pass --force to overwrite it")
+    if args.time is not None and not args.time > 0:
+        raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
+    problem = load_problem(args.problem, tuple(args.models))
+    for w in problem.warnings:
+        print(f"warning: {w}", file=__import__("sys").stderr)
+    outcome = plan(problem, planner=args.planner, params=parse_params(args.param),
+                   time_limit=args.time, seed=args.seed, resolution=args.resolution)
+    r = outcome.result
+    if args.json:
+        d = outcome.to_dict()
+        d["output"] = str(out) if (out and outcome.solved) else None
+        print(json.dumps(d, indent=2))
+    else:
+        print(f"planner:          {r.planner}")
+        print(f"solved:           {'yes' if outcome.solved else 'no'} ({r.status.name.lower()})")
+        print(f"planning time:    {r.solve_time:.4f} s (simplification {r.simplify_time:.4f} s)")
+        if r.path is not None and len(r.path):
+            print(f"path length:      {r.length:.4f} (before simplification {r.raw_length:.4f})")
+            print(f"path states:      {len(r.path)}")
+        print(f"planner states:   {r.num_states}")
+        print(f"collision checks: {r.collision_checks}")
+        if outcome.failures:
+            print(f"re-validation:    FAILED at {len(outcome.failures)} place(s): {outcome.failures[:3]}")
+    if not outcome.solved:
+        why = "the path failed kauthpy's independent re-validation" if outcome.failures else \
+            f"no exact solution within the time limit ({r.status.name.lower()})"
+        raise NoSolutionError(f"{problem.file.name}: {why}; nothing written")
+    if out is not None:
+        task = TaskFile(name=problem.file.name, initial_state=(),
+                        segments=(Segment("Transit", tuple(tuple(map(float, c)) for c in r.path)),))
+        write_taskfile(out, task, force=args.force)
+        if not args.json:
+            print(f"wrote:            {out}")
+    return 0

@@ -1,0 +1,63 @@
+"""The `kauthpy` command: finds its subcommands in kauthpy/cli/commands/ and turns errors into exit codes."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+import warnings
+
+from .. import __version__
+from ..errors import KauthpyError
+from . import commands
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with one subparser per module in kauthpy.cli.commands."""
+    parser = argparse.ArgumentParser(prog="kauthpy", description="Task-and-motion planning on "
+                                     "Kautham's file formats.")
+    parser.add_argument("--version", action="version", version=f"kauthpy {__version__}")
+    parser.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        mod = importlib.import_module(f"{commands.__name__}.{info.name}")
+        doc = (mod.__doc__ or "").strip()
+        p = sub.add_parser(info.name, help=doc.splitlines()[0] if doc else None, description=doc)
+        mod.add_arguments(p)
+        p.set_defaults(handler=mod.run)
+    return parser
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"warning: {message}", file=sys.stderr)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; returns the exit code (0 ok, 1 no solution / check failed, 2 bad input)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "handler", None):
+        parser.print_help()
+        return 2
+    warnings.showwarning = _show_warning
+    try:
+        return int(args.handler(args) or 0)
+    except KauthpyError as exc:
+        if args.verbose:
+            raise
+        print(f"error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
+        if args.verbose:
+            raise
+        print(f"internal error: {type(exc).__name__}: {exc} (run with -v for the traceback and "
+              "please report it)", file=sys.stderr)
+        return 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())

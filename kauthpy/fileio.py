@@ -1,0 +1,124 @@
+"""Atomic file output: a temp file in the target directory, fsync, then an atomic rename.
+
+Either the complete new content is at `path`, or `path` is untouched and no temp file is left.
+Without `force` an existing file is never replaced; the check is atomic where the filesystem
+supports hard links (the temp file is linked to `path`, which fails if `path` exists).
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import tempfile
+from pathlib import Path
+
+from .errors import KauthpyError
+
+
+class WriteError(KauthpyError):
+    """An output file cannot be written."""
+
+
+class OverwriteError(WriteError):
+    """The output file exists and overwriting was not allowed."""
+
+
+def _umask() -> int:
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0o022
+
+
+def _refuse(path: Path) -> OverwriteError:
+    return OverwriteError("file exists; pass --force to overwrite it", file=str(path))
+
+
+def _fsync_dir(directory: Path) -> None:
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def _publish(tmp: str, path: Path, force: bool) -> None:
+    """Move the finished temp file to `path` (never replacing an existing file unless `force`)."""
+    if force:
+        os.replace(tmp, path)
+        return
+    try:
+        os.link(tmp, path)
+    except FileExistsError:
+        raise _refuse(path) from None
+    except OSError as exc:
+        if exc.errno not in (errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.EXDEV, errno.EMLINK,
+                             errno.ENOSYS, errno.EACCES):
+            raise
+        if os.path.lexists(path):          # no hard links here: check, then rename
+            raise _refuse(path) from None
+        os.replace(tmp, path)
+        return
+    try:
+        os.unlink(tmp)
+    except OSError:
+        pass
+
+
+def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) -> Path:
+    """Write `data` to `path` atomically; refuse to replace an existing file unless `force`."""
+    path = Path(path)
+    if path.is_dir():
+        raise WriteError("is a directory, not a file", file=str(path))
+    if not force and os.path.lexists(path):
+        raise _refuse(path)
+    directory = path.parent if str(path.parent) else Path(".")
+    if not directory.is_dir():
+        raise WriteError(f"directory '{directory}' does not exist", file=str(path))
+    existing_mode = None
+    if force and path.is_file():
+        existing_mode = path.stat().st_mode & 0o7777
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.", suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, existing_mode if existing_mode is not None else 0o666 & ~_umask())
+        _publish(tmp, path, force)
+        tmp = None
+    except KauthpyError:
+        raise
+    except OSError as exc:
+        raise WriteError(f"cannot write: {exc.strerror or exc}", file=str(path)) from None
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+    _fsync_dir(directory)
+    return path
+
+
+def atomic_write_text(path: str | Path, text: str, *, force: bool = False,
+                      encoding: str = "utf-8") -> Path:
+    """Write `text` to `path` atomically (no newline translation); see atomic_write_bytes."""
+    try:
+        data = text.encode(encoding)
+    except UnicodeEncodeError as exc:
+        raise WriteError(f"text cannot be encoded as {encoding}: {exc.reason}", file=str(path)) from None
+    return atomic_write_bytes(path, data, force=force)
+
+
+__all__ = ["OverwriteError", "WriteError", "atomic_write_bytes", "atomic_write_text"]

@@ -1,0 +1,105 @@
+"""Plan a loaded Kautham problem: collision world + control set → motion problem → solve → re-validate."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .collision.pybullet_world import PybulletWorld
+from .errors import QueryError
+from .model.problem import Problem
+from .motion.planner import solve
+from .motion.problem import MotionProblem, RobotLayout
+from .motion.result import MotionResult
+from .motion.validate import validate_path
+
+
+@dataclass
+class PlanOutcome:
+    """A motion result plus kauthpy's independent re-validation of its path."""
+
+    result: MotionResult
+    failures: list = field(default_factory=list)
+
+    @property
+    def solved(self) -> bool:
+        """Exact solution whose every Conf and edge passed the independent check."""
+        return bool(self.result.solved) and not self.failures
+
+    def to_dict(self) -> dict:
+        d = self.result.to_dict()
+        d["validated"] = not self.failures
+        d["validation_failures"] = [list(map(float, f)) if isinstance(f, (tuple, list)) else str(f)
+                                    for f in self.failures]
+        d["solved"] = self.solved
+        return d
+
+
+def robot_layouts(problem: Problem) -> list[RobotLayout]:
+    """OMPL layout of every robot: SE3 part (if its control set moves the base) and joints."""
+    out = []
+    for body, se3 in zip(problem.robots, problem.robot_controls.se3):
+        out.append(RobotLayout(
+            name=body.name, se3=se3, se3_bounds=body.ompl_bounds(), weight_se3=body.weight_se3,
+            joint_bounds=body.joint_bounds(),
+            joint_weights=np.array([l.weight for l in body.model.links[1:]], dtype=float)))
+    return out
+
+
+def describe_collision(world: PybulletWorld, conf: np.ndarray) -> str:
+    """Human-readable list of what touches at a configuration."""
+    report = world.check(conf)
+    if report.collision_free:
+        return "collision-free"
+    parts = []
+    for c in report.contacts[:6]:
+        parts.append(f"{c.body}/{c.link} touches {c.other}/{c.other_link} ({c.kind})")
+    more = len(report.contacts) - 6
+    return "; ".join(parts) + (f"; and {more} more" if more > 0 else "")
+
+
+def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
+                   goal_controls=None) -> MotionProblem:
+    """Build the motion problem of a query (default: the problem's first query), refusing colliding ends."""
+    rc = problem.robot_controls
+    init_c = problem.init if init_controls is None else rc.check(init_controls, "init controls")
+    goal_c = problem.goal if goal_controls is None else rc.check(goal_controls, "goal controls")
+    init, goal = rc.conf(init_c), rc.conf(goal_c)
+    for what, conf in (("init", init), ("goal", goal)):
+        if not world.is_valid(conf):
+            raise QueryError(f"the query {what} is in collision: {describe_collision(world, conf)}",
+                             file=str(problem.file), line=problem.spec.query.line, element="Query")
+    return MotionProblem(robots=robot_layouts(problem), num_controls=rc.size,
+                         controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
+                         is_valid_batch=getattr(world, "is_valid_batch", None))
+
+
+def planner_params(problem: Problem) -> dict[str, str]:
+    """The planner parameters written in the problem file (Kautham keys → value text)."""
+    return {k: v for k, v, _ in problem.planner.params}
+
+
+def plan(problem: Problem, *, planner: str | None = None, params: dict | None = None,
+         time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
+         world: PybulletWorld | None = None, init_controls=None, goal_controls=None) -> PlanOutcome:
+    """Solve the problem's query (or the given one) and re-validate the path independently."""
+    own = world is None
+    world = world or PybulletWorld(problem)
+    try:
+        mp = motion_problem(problem, world, init_controls, goal_controls)
+        file_params = planner_params(problem)
+        merged = dict(file_params)
+        merged.update(params or {})
+        name = planner or problem.planner.name
+        if planner and planner != problem.planner.name:
+            merged = dict(params or {})         # another planner: the file's parameters do not apply
+        result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution,
+                       strict_params=False)
+        failures = []
+        if result.path is not None and len(result.path):
+            failures = validate_path(mp, result.path, result.edge_resolution)
+        return PlanOutcome(result, failures)
+    finally:
+        if own:
+            world.close()

@@ -1,0 +1,175 @@
+"""A Python API close to Kautham's kauthamshell: open a problem, set queries and controls, check, solve."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .errors import KauthpyError, QueryError
+from .model.se3 import axis_angle_from_quat, axis_angle_quat
+
+
+class Kautham:
+    """One open problem with its collision world, query, planner settings and last solution."""
+
+    def __init__(self):
+        self.problem = None
+        self.world = None
+        self.planner: str | None = None
+        self.params: dict[str, str] = {}
+        self.outcome = None
+
+    # -- problem lifecycle -------------------------------------------------------------------
+    def open_problem(self, path: str | Path, models: tuple = ()):
+        """Load a problem file and build its collision world (kauthamshell::openProblem)."""
+        from .collision.pybullet_world import PybulletWorld
+        from .model.problem import load_problem
+        from .planning import planner_params
+
+        self.close_problem()
+        self.problem = load_problem(path, tuple(models))
+        self.world = PybulletWorld(self.problem)
+        self.planner = self.problem.planner.name
+        self.params = planner_params(self.problem)
+        return self.problem
+
+    @property
+    def problem_opened(self) -> bool:
+        return self.problem is not None
+
+    def close_problem(self) -> None:
+        """Release the collision world and forget the problem."""
+        if self.world is not None:
+            self.world.close()
+        self.problem = self.world = self.outcome = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close_problem()
+
+    def _need(self):
+        if self.problem is None:
+            raise KauthpyError("no problem is open; call open_problem() first")
+        return self.problem
+
+    # -- queries and controls ----------------------------------------------------------------
+    def set_query(self, init, goal) -> bool:
+        """Set init and goal control vectors; False (nothing changed) if either is in collision."""
+        p = self._need()
+        rc = p.robot_controls
+        i, g = rc.check(init, "init"), rc.check(goal, "goal")
+        if not (self.world.is_valid(rc.conf(i)) and self.world.is_valid(rc.conf(g))):
+            return False
+        p.init, p.goal = i, g
+        return True
+
+    def set_init(self, init) -> bool:
+        """Replace the init control vector (collision-checked)."""
+        return self.set_query(init, self._need().goal)
+
+    def set_goal(self, goal) -> bool:
+        """Replace the goal control vector (collision-checked)."""
+        return self.set_query(self._need().init, goal)
+
+    def set_robot_controls(self, file: str | Path, init=None, goal=None) -> bool:
+        """Load another robot control file (searched like the problem's), then set the query."""
+        p = self._need()
+        p.set_robot_controls(file)
+        if init is None or goal is None:
+            p.init = p.goal = np.full(p.robot_controls.size, 0.5)
+            return True
+        return self.set_query(init, goal)
+
+    def control_names(self) -> list[str]:
+        """Names of the current robot controls."""
+        return list(self._need().robot_controls.names)
+
+    def set_robots_config(self, controls) -> np.ndarray:
+        """Move the robots to a control vector; returns the Conf row."""
+        p = self._need()
+        conf = p.conf(controls)
+        self.world.set_conf(conf)
+        return conf
+
+    def check_collision(self, controls):
+        """(collision_free, report naming the touching bodies and links) of a control vector."""
+        p = self._need()
+        report = self.world.check(p.conf(controls))
+        return report.collision_free, report
+
+    def connect(self, c1, c2) -> bool:
+        """True if the straight segment between two control vectors is collision-free."""
+        from .motion.validate import validate_path
+        from .planning import motion_problem
+
+        p = self._need()
+        mp = motion_problem(p, self.world, c1, c2)
+        return not validate_path(mp, np.stack([mp.init, mp.goal]), None)
+
+    # -- planner ----------------------------------------------------------------------------
+    def set_planner(self, name: str) -> None:
+        """Choose a planner by its Kautham name, with its default parameters."""
+        from .motion.registry import lookup
+
+        lookup(name)
+        self.planner, self.params = name, {}
+
+    def set_planner_parameter(self, key: str, value) -> None:
+        """Set one planner parameter by its Kautham key (validated now)."""
+        from .motion.params import parse_params
+
+        trial = dict(self.params, **{key: str(value)})
+        parse_params(self.planner, trial, strict=True)
+        self.params = trial
+
+    def solve(self, time_limit: float | None = None, seed: int | None = None) -> bool:
+        """Plan the current query; True if an exact, re-validated path was found."""
+        from .planning import plan
+
+        p = self._need()
+        same = self.planner == p.planner.name
+        self.outcome = plan(p, planner=None if same else self.planner,
+                            params=self.params if not same else None, time_limit=time_limit,
+                            seed=seed, world=self.world, init_controls=p.init, goal_controls=p.goal)
+        return self.outcome.solved
+
+    def get_path(self) -> np.ndarray:
+        """The last solution as an (m, d) array of Conf rows."""
+        if self.outcome is None or not self.outcome.solved:
+            raise QueryError("no solved path; call solve() first")
+        return np.asarray(self.outcome.result.path)
+
+    def get_last_plan_computation_time(self) -> float:
+        """Seconds spent in the planner's solve call."""
+        if self.outcome is None:
+            raise QueryError("nothing was planned yet")
+        return self.outcome.result.solve_time
+
+    # -- scene editing ----------------------------------------------------------------------
+    def set_obstacle_pos(self, name: str, pose) -> None:
+        """Place an obstacle at x y z ax ay az θ (axis-angle, as kauthamshell)."""
+        x, y, z, ax, ay, az, th = map(float, pose)
+        self.world.set_obstacle_pose(name, np.concatenate([[x, y, z], axis_angle_quat(ax, ay, az, th)]))
+
+    def get_obstacle_pos(self, name: str) -> np.ndarray:
+        """An obstacle's pose as x y z ax ay az θ."""
+        pose = self.world.obstacle_pose(name)
+        return np.concatenate([pose[:3], axis_angle_from_quat(pose[3:])])
+
+    def attach_obstacle(self, robot, link, obstacle: str) -> None:
+        """Attach an obstacle to a robot link (indices or names), at the current configuration."""
+        p = self._need()
+        ri = robot if isinstance(robot, int) else p.robot_index(robot)
+        if ri < 0 or ri >= len(p.robots):
+            raise KauthpyError(f"unknown robot {robot!r}")
+        li = link if isinstance(link, int) else p.robots[ri].model.link_index(link)
+        if li < 0 or li >= len(p.robots[ri].model.links):
+            raise KauthpyError(f"robot '{p.robots[ri].name}' has no link {link!r}")
+        self.world.attach(obstacle, ri, li)
+
+    def detach_obstacle(self, obstacle: str) -> None:
+        """Detach a held obstacle; it stays where it is."""
+        self.world.detach(obstacle)
