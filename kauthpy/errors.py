@@ -62,3 +62,11 @@ class NoSolutionError(KauthpyError):
     """The planner found no (valid) solution in time."""
 
     exit_code = 1
+
+
+class WriteError(KauthpyError):
+    """An output file cannot be written."""
+
+
+class OverwriteError(WriteError):
+    """The output file exists and overwriting was not allowed."""

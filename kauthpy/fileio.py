@@ -12,15 +12,7 @@ import os
 import tempfile
 from pathlib import Path
 
-from .errors import KauthpyError
-
-
-class WriteError(KauthpyError):
-    """An output file cannot be written."""
-
-
-class OverwriteError(WriteError):
-    """The output file exists and overwriting was not allowed."""
+from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
 
 
 def _umask() -> int:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..errors import FormatError
 from .xmlio import (attr_bool, attr_float, attr_str, child, children, parse_xml, tag,
-                    text_floats)
+                    text_floats, to_float)
 
 
 @dataclass(frozen=True)
@@ -171,8 +171,12 @@ def parse_problem(path: str | Path) -> ProblemSpec:
     if not pname:
         raise FormatError("missing planner <Name> in <Planner><Parameters>", file=file,
                           line=planner_el.sourceline, element="Planner")
-    params = tuple((attr_str(p, "name", file=file), (p.text or "").strip(), p.sourceline)
-                   for p in children(params_el, "Parameter"))
+    params = []
+    for p in children(params_el, "Parameter"):
+        key, text = attr_str(p, "name", file=file), (p.text or "").strip()
+        to_float(text, file=file, el=p, what=f"parameter '{key}'")   # Kautham reads every value as a double
+        params.append((key, text, p.sourceline))
+    params = tuple(params)
     planner = PlannerSpec(pname, params, planner_el.sourceline)
     queries_el = child(planner_el, "Queries")
     qs = children(queries_el, "Query") if queries_el is not None else []

@@ -32,10 +32,16 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
         raise FormatError(f"malformed XML: {msg}", file=file, line=line) from None
     if root is None:
         raise FormatError("empty XML document", file=file)
-    dtd = root.getroottree().docinfo.internalDTD
+    info = root.getroottree().docinfo
+    dtd = info.internalDTD
     if dtd is not None and list(dtd.iterentities()):
         raise FormatError("XML entity declarations are not allowed (they are never expanded)",
                           file=file, line=1)
+    if info.system_url or info.public_id:
+        raise FormatError("an external DTD is not allowed (its entities are never loaded or expanded)", file=file, line=1)
+    for ent in root.iter(etree.Entity):
+        raise FormatError(f"entity reference {ent.text} is not allowed (entities are never expanded)",
+                          file=file, line=ent.sourceline)
     return root
 
 

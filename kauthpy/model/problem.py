@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ControlError, FormatError, KauthpyError
+from ..errors import ControlError, FormatError, KauthpyError, ModelError
 from ..formats.controls_xml import parse_controls
 from ..formats.problem_xml import EntitySpec, PlannerSpec, ProblemSpec, parse_problem
 from ..formats.resolve import SearchPath
@@ -111,7 +111,13 @@ def _body(entity: EntitySpec, search: SearchPath, file: str, cache: dict, notes:
     if key not in cache:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            cache[key] = load_robot(path, entity.scale)
+            try:
+                cache[key] = load_robot(path, entity.scale)
+            except ModelError as e:
+                if e.line is None and e.file == str(path):    # a whole-file refusal: point at the entry
+                    raise ModelError(f"{path}: {e.message}", file=file, line=entity.line,
+                                     element="Robot" if entity.kind == "robot" else "Obstacle") from None
+                raise
         notes.extend(str(w.message) for w in caught)
     model: RobotModel = cache[key]
     limits = np.zeros((3, 2))
