@@ -105,9 +105,11 @@ def parse_inventor(text: str, file: str = "<string>") -> list[Shape]:
         tree = _parser().parse(text)
     except lark.exceptions.UnexpectedInput as exc:
         raise _syntax_error(exc, text, file) from None
-    roots = _Builder(file).roots(tree)
     shapes: list[Shape] = []
-    _Walker(file, mode, shapes).walk_all(roots, _State())
+    try:
+        _Walker(file, mode, shapes).walk_all(_Builder(file).roots(tree), _State())
+    except RecursionError:
+        raise MeshError("nodes are nested too deeply", file=file) from None
     return shapes
 
 
@@ -166,7 +168,7 @@ def inventor_mesh(path, scale=(1.0, 1.0, 1.0)) -> trimesh.Trimesh:
         raise MeshError("no triangles (no Cube, Sphere, Cylinder, Cone or face set)",
                         file=str(path))
     mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
-    mesh.apply_scale(np.asarray(scale, dtype=np.float64))
+    mesh.apply_scale(np.broadcast_to(np.asarray(scale, dtype=np.float64), (3,)))
     if len(mesh.faces) == 0:
         raise MeshError("no triangles", file=str(path))
     return mesh

@@ -1,0 +1,257 @@
+"""Mesh files and URDF primitives as trimesh triangle meshes in the file frame, with a parse cache.
+
+`load_mesh` and `load_mesh_parts` return fresh copies of cached meshes: callers may modify them.
+The cache is keyed by resolved path, modification time, size and COLLADA convention; the scale is
+applied to each copy, so one file is parsed once whatever scales it is used with.
+"""
+
+from __future__ import annotations
+
+import io
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import trimesh
+from lxml import etree
+
+from kauthpy.errors import MeshError, MissingFileError
+from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere_mesh
+
+INVENTOR_SUFFIXES = (".iv", ".wrl")
+TRIMESH_SUFFIXES = (".stl", ".dae", ".obj", ".ply", ".off")
+SUPPORTED_SUFFIXES = INVENTOR_SUFFIXES + TRIMESH_SUFFIXES
+
+# How COLLADA <unit> and <up_axis> are treated; see collada_frame(). Pass collada=... to
+# load_mesh/load_mesh_parts to try another convention without touching this default.
+COLLADA_CONVENTION = "nodes"
+COLLADA_CONVENTIONS = ("nodes", "assimp", "z_up")
+
+Part = tuple[trimesh.Trimesh, tuple | None]  # (mesh, rgba in [0, 1] or None)
+
+
+def load_mesh(path, scale=(1.0, 1.0, 1.0), *, collada: str | None = None) -> trimesh.Trimesh:
+    """Load a mesh file as one non-empty triangle mesh in the file frame, scaled per axis."""
+    path, key = _key(path, collada)
+    mesh = _cached_mesh(*key).copy()
+    mesh.apply_scale(_scale(scale, path))
+    return mesh
+
+
+def load_mesh_parts(path, scale=(1.0, 1.0, 1.0), *, collada: str | None = None) -> list[Part]:
+    """Load a mesh file as (mesh, rgba or None) parts for pictures, in the file frame, scaled."""
+    path, key = _key(path, collada)
+    factors = _scale(scale, path)
+    out = []
+    for mesh, rgba in _cached_parts(*key):
+        mesh = mesh.copy()
+        mesh.apply_scale(factors)
+        out.append((mesh, rgba))
+    return out
+
+
+def primitive_mesh(kind: str, size) -> trimesh.Trimesh:
+    """Tessellate a centred URDF primitive: box (x, y, z), cylinder (radius, length), sphere (r,).
+
+    The cylinder lies along Z (URDF convention). Curved surfaces get SEGMENTS (32) facets
+    around; spheres have 16 bands, so poles, equator and axis points are on the surface.
+    """
+    size = tuple(float(s) for s in np.atleast_1d(size))
+    if kind == "box" and len(size) == 3:
+        return trimesh.creation.box(extents=size)
+    if kind == "cylinder" and len(size) == 2:
+        return trimesh.creation.cylinder(radius=size[0], height=size[1], sections=SEGMENTS)
+    if kind == "sphere" and len(size) == 1:
+        return sphere_mesh(size[0])
+    raise ValueError(f"bad primitive {kind!r} {size}: expected box (x, y, z), "
+                     "cylinder (radius, length) or sphere (radius,)")
+
+
+def clear_cache() -> None:
+    """Forget every parsed mesh (e.g. after editing files in place within one second)."""
+    _cached_parts.cache_clear()
+    _cached_mesh.cache_clear()
+
+
+# ------------------------------------------------------------------------------------ COLLADA
+
+
+def collada_frame(path, convention: str | None = None) -> np.ndarray:
+    """The 4x4 matrix put in front of a COLLADA file's node transforms under `convention`.
+
+    "nodes" (default): identity. Only the <node> transforms of the visual scene count; <unit>
+        and <up_axis> are ignored. This is trimesh's behaviour: trimesh.exchange.dae composes
+        every node's matrix down the hierarchy, records <unit meter> only as
+        metadata["units"] (e.g. "0.001 * meters") without scaling, and never reads <up_axis>.
+        It is also, by reading the sources, what Kautham ends up with: Assimp 5.x's
+        ColladaLoader puts the unit scale and the up-axis change (Z_UP: (x, y, z) ->
+        (x, z, -y); X_UP: (x, y, z) -> (-y, x, z)) into the *root* node's transformation,
+        and Kautham's Assimp2Inventor (src/problem/assimpImport.cpp, addNode) adds an
+        SoTransform only for nodes that have a parent, so the root transformation is dropped.
+        rviz and Gazebo drop it the same way, so ROS meshes (TIAGo's Y_UP files) are authored
+        for it; and OMPL_geo_demos/MADAR turns the Y_UP ioclab table (height along file Y) by
+        120 degrees about (1, 1, 1) but leaves the Y_UP desk (height along file Z) unturned.
+    "assimp": unit scale times the conversion to Y-up, i.e. Assimp's root transformation
+        kept, as an Assimp consumer that honours the root node would see the file.
+    "z_up": unit scale times the conversion to Z-up (Y_UP: (x, y, z) -> (x, -z, y)), the
+        COLLADA-spec reading in a Z-up world.
+    Missing values follow the COLLADA spec: no <unit> is 1 metre, no <up_axis> is Y_UP.
+    `convention` None means COLLADA_CONVENTION.
+    """
+    convention = convention or COLLADA_CONVENTION
+    if convention not in COLLADA_CONVENTIONS:
+        raise ValueError(f"COLLADA convention {convention!r} is not one of {COLLADA_CONVENTIONS}")
+    if convention == "nodes":
+        return np.eye(4)
+    meter, up = _collada_asset(Path(path))
+    rotations = {
+        "assimp": {"X_UP": [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+                   "Z_UP": [[1, 0, 0], [0, 0, 1], [0, -1, 0]]},
+        "z_up": {"X_UP": [[0, 0, -1], [0, 1, 0], [1, 0, 0]],
+                 "Y_UP": [[1, 0, 0], [0, 0, -1], [0, 1, 0]]},
+    }[convention]
+    frame = np.eye(4)
+    frame[:3, :3] = meter * np.asarray(rotations.get(up, np.eye(3)), dtype=np.float64)
+    return frame
+
+
+def collada_parts(path, convention: str | None = None) -> list[Part]:
+    """Read a .dae file through trimesh/pycollada as (mesh, rgba) parts under `convention`.
+
+    trimesh keeps <triangles>, <polylist> and <polygons> (fan-triangulated by pycollada) and
+    drops lines. If pycollada chokes on a file, it is retried once after dropping <lines> and
+    <linestrips> (never triangles, in trimesh or in Kautham) and giving an <input> without
+    `offset` the offset 0, as Assimp does (obstacles/ioclab/.../steel_cupboard.dae needs this).
+    """
+    path = Path(path)
+    frame = collada_frame(path, convention)
+    try:
+        scene = trimesh.load_scene(str(path), file_type="dae")
+    except Exception:  # pycollada raises anything from TypeError to its own DaeError
+        try:
+            scene = trimesh.load_scene(io.BytesIO(_sanitized_collada(path)), file_type="dae",
+                                       resolver=trimesh.resolvers.FilePathResolver(str(path)))
+        except Exception as exc:
+            raise MeshError(f"cannot read COLLADA file: {exc}", file=str(path)) from None
+    return [(mesh.apply_transform(frame), rgba) for mesh, rgba in _scene_parts(scene)]
+
+
+def _collada_asset(path: Path) -> tuple[float, str]:
+    """(unit metres, up axis) from the top-level <asset>, reading no further than it."""
+    meter, up, depth = 1.0, "Y_UP", 0
+    try:
+        for event, element in etree.iterparse(str(path), events=("start", "end")):
+            depth += 1 if event == "start" else -1
+            if event != "end":
+                continue
+            tag = etree.QName(element).localname
+            if tag == "unit" and element.get("meter"):
+                meter = float(element.get("meter"))
+            elif tag == "up_axis" and element.text:
+                up = element.text.strip()
+            if depth == 1:  # the root's first child has ended: <asset> comes first
+                break
+    except (etree.XMLSyntaxError, ValueError) as exc:
+        raise MeshError(f"cannot read COLLADA <asset>: {exc}", file=str(path)) from None
+    return meter, up
+
+
+def _sanitized_collada(path: Path) -> bytes:
+    tree = etree.parse(str(path))
+    for element in list(tree.iter("{*}lines", "{*}linestrips")):
+        element.getparent().remove(element)
+    for element in tree.iter("{*}triangles", "{*}polylist", "{*}polygons", "{*}tristrips",
+                             "{*}trifans"):
+        for child in element.iterfind("{*}input"):
+            if child.get("offset") is None:
+                child.set("offset", "0")
+    return etree.tostring(tree)
+
+
+# ------------------------------------------------------------------------------------ helpers
+
+
+def _key(path, collada: str | None) -> tuple[Path, tuple]:
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in SUPPORTED_SUFFIXES:
+        raise MeshError(f"unsupported mesh format {path.suffix or '(no suffix)'!r}; supported: "
+                        + ", ".join(SUPPORTED_SUFFIXES), file=str(path))
+    try:
+        resolved = path.resolve(strict=True)
+        stat = resolved.stat()
+    except (OSError, RuntimeError):
+        raise MissingFileError("mesh file not found", file=str(path)) from None
+    convention = (collada or COLLADA_CONVENTION) if suffix == ".dae" else ""
+    if convention and convention not in COLLADA_CONVENTIONS:
+        raise ValueError(f"COLLADA convention {convention!r} is not one of {COLLADA_CONVENTIONS}")
+    return path, (str(resolved), stat.st_mtime_ns, stat.st_size, convention)
+
+
+def _scale(scale, path: Path) -> np.ndarray:
+    factors = np.asarray(scale, dtype=np.float64).reshape(-1)
+    if factors.size == 1:
+        factors = np.repeat(factors, 3)
+    if factors.size != 3 or not np.all(np.isfinite(factors)) or np.any(factors == 0):
+        raise MeshError(f"bad mesh scale {tuple(np.atleast_1d(scale))}: expected 3 finite, "
+                        "non-zero factors", file=str(path))
+    return factors
+
+
+@lru_cache(maxsize=256)
+def _cached_parts(resolved: str, mtime_ns: int, size: int, convention: str) -> tuple[Part, ...]:
+    path = Path(resolved)
+    suffix = path.suffix.lower()
+    if suffix in INVENTOR_SUFFIXES:
+        parts = [(shape_mesh(s), s.rgba) for s in read_inventor(path)]
+    elif suffix == ".dae":
+        parts = collada_parts(path, convention)
+    else:
+        try:
+            scene = trimesh.load_scene(str(path), file_type=suffix[1:])
+        except Exception as exc:  # trimesh's loaders raise many kinds of errors
+            raise MeshError(f"cannot read {suffix} file: {exc}", file=str(path)) from None
+        parts = _scene_parts(scene)
+    parts = [(mesh, rgba) for mesh, rgba in parts if len(mesh.faces)]
+    if not parts:
+        raise MeshError("the file holds no triangles", file=str(path))
+    return tuple(parts)
+
+
+@lru_cache(maxsize=256)
+def _cached_mesh(resolved: str, mtime_ns: int, size: int, convention: str) -> trimesh.Trimesh:
+    meshes = [mesh for mesh, _ in _cached_parts(resolved, mtime_ns, size, convention)]
+    if len(meshes) == 1:
+        return meshes[0].copy()
+    vertices, faces, offset = [], [], 0
+    for mesh in meshes:
+        vertices.append(mesh.vertices)
+        faces.append(mesh.faces + offset)
+        offset += len(mesh.vertices)
+    return trimesh.Trimesh(np.concatenate(vertices), np.concatenate(faces), process=False)
+
+
+def _scene_parts(scene: trimesh.Scene) -> list[Part]:
+    """Each triangle geometry of a trimesh scene, placed by the scene graph, as a plain mesh."""
+    parts = []
+    for node in scene.graph.nodes_geometry:
+        matrix, name = scene.graph[node]
+        geometry = scene.geometry[name]
+        if not isinstance(geometry, trimesh.Trimesh) or len(geometry.faces) == 0:
+            continue  # point clouds and paths carry no triangles
+        mesh = trimesh.Trimesh(geometry.vertices.copy(), geometry.faces.copy(), process=False)
+        mesh.apply_transform(matrix)
+        parts.append((mesh, _rgba(geometry)))
+    return parts
+
+
+def _rgba(geometry: trimesh.Trimesh):
+    """Main colour of a trimesh geometry as floats in [0, 1], or None when it has none."""
+    visual = geometry.visual
+    try:
+        if visual.kind is None:
+            return None
+        color = visual.material.main_color if visual.kind == "texture" else visual.main_color
+    except AttributeError:
+        return None
+    return tuple(float(c) / 255.0 for c in np.asarray(color).reshape(-1)[:4])

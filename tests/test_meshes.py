@@ -1,0 +1,284 @@
+"""Mesh loading: suffix dispatch, cache, scale, COLLADA conventions, the demo corpus, errors."""
+
+from __future__ import annotations
+
+import os
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+from lxml import etree
+
+from kauthpy.errors import MeshError, MissingFileError
+from kauthpy.geometry import meshes
+from kauthpy.geometry.meshes import (SUPPORTED_SUFFIXES, clear_cache, collada_frame, load_mesh,
+                                     load_mesh_parts, primitive_mesh)
+
+CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "kautham-demos"
+MODELS = CORPUS / "demos" / "models"
+IV = "#Inventor V2.1 ascii\n"
+
+
+def referenced_meshes(*suffixes):
+    """Every existing mesh file a corpus URDF names (URDF directory + filename, as Kautham)."""
+    if not MODELS.is_dir():
+        return []
+    found = set()
+    for urdf in MODELS.rglob("*.urdf"):
+        for mesh in etree.parse(str(urdf)).iter("mesh"):
+            path = Path(str(urdf.parent) + "/" + mesh.get("filename").lstrip("/"))
+            if path.suffix.lower() in suffixes and path.is_file():
+                found.add(path.resolve().relative_to(MODELS.resolve()).as_posix())
+    return sorted(found)
+
+
+def needs_corpus():
+    if not MODELS.is_dir():
+        pytest.skip(f"Kautham demo corpus not found at {CORPUS}")
+
+
+def collada(tmp_path, name="part.dae", unit="", up="", matrix="1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"):
+    """A one-triangle COLLADA file with the given <unit>, <up_axis> and node matrix."""
+    text = f"""<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset>{unit}{up}</asset>
+  <library_geometries>
+    <geometry id="tri"><mesh>
+      <source id="pos"><float_array id="pos-a" count="9">1 0 0  0 2 0  0 0 3</float_array>
+        <technique_common><accessor source="#pos-a" count="3" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/>
+          <param name="Z" type="float"/></accessor></technique_common></source>
+      <vertices id="v"><input semantic="POSITION" source="#pos"/></vertices>
+      <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p>
+      </triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="s">
+    <node id="n"><matrix>{matrix}</matrix><instance_geometry url="#tri"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>"""
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+# ----------------------------------------------------------------------------- dispatching
+
+
+def test_inventor_files_load_through_load_mesh(tmp_path):
+    path = tmp_path / "box.iv"
+    path.write_text(IV + "Separator { Material { diffuseColor 1 0 0 } Cube { width 1 } "
+                         "Translation { translation 5 0 0 } Sphere { radius 0.5 } }")
+    mesh = load_mesh(path)
+    np.testing.assert_allclose(mesh.bounds, [[-0.5, -1, -1], [5.5, 1, 1]], atol=1e-12)
+    parts = load_mesh_parts(path)
+    assert [rgba for _, rgba in parts] == [(1.0, 0.0, 0.0, 1.0)] * 2
+    assert sum(len(m.faces) for m, _ in parts) == len(mesh.faces)
+
+
+def test_scale_is_applied_per_axis_in_the_file_frame():
+    needs_corpus()
+    mesh = load_mesh(MODELS / "robots/freeflying/bigcube.iv", scale=(2, 3, 4))
+    np.testing.assert_allclose(mesh.bounds, [[-0.05, -0.015, -0.1], [0.05, 0.015, 0.1]])
+    mirrored = load_mesh(MODELS / "robots/freeflying/bigcube.iv", scale=(-1, 1, 1))
+    assert mirrored.volume > 0  # a mirroring scale keeps the faces pointing outwards
+
+
+def test_stl_loads_and_obj_ply_off_go_through_trimesh(tmp_path):
+    box = primitive_mesh("box", (1, 2, 3))
+    for suffix in (".stl", ".obj", ".ply", ".off"):
+        path = tmp_path / ("box" + suffix)
+        box.export(path)
+        mesh = load_mesh(path)
+        np.testing.assert_allclose(mesh.extents, [1, 2, 3], err_msg=suffix)
+
+
+def test_cache_parses_once_and_returns_independent_copies(tmp_path, monkeypatch):
+    path = tmp_path / "cube.iv"
+    path.write_text(IV + "Cube {}")
+    calls = []
+    read = meshes.read_inventor
+    monkeypatch.setattr(meshes, "read_inventor", lambda p: calls.append(p) or read(p))
+    clear_cache()
+    first = load_mesh(path)
+    first.apply_translation([100, 0, 0])  # callers own their copy
+    for _ in range(32):
+        again = load_mesh(tmp_path / "." / "cube.iv", scale=(2, 2, 2))
+    load_mesh_parts(path)[0][0].apply_scale(10)
+    assert len(calls) == 1
+    np.testing.assert_allclose(again.bounds, [[-2, -2, -2], [2, 2, 2]])
+    np.testing.assert_allclose(load_mesh(path).bounds, [[-1, -1, -1], [1, 1, 1]])
+
+
+def test_cache_notices_a_changed_file(tmp_path):
+    path = tmp_path / "cube.iv"
+    path.write_text(IV + "Cube {}")
+    assert load_mesh(path).extents.tolist() == [2, 2, 2]
+    path.write_text(IV + "Cube { width 4 }")
+    stat = path.stat()
+    os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
+    assert load_mesh(path).extents.tolist() == [4, 2, 2]
+
+
+# ------------------------------------------------------------------------------ primitives
+
+
+def test_primitives_follow_urdf_conventions():
+    np.testing.assert_allclose(primitive_mesh("box", (1, 2, 3)).bounds,
+                               [[-0.5, -1, -1.5], [0.5, 1, 1.5]])
+    cylinder = primitive_mesh("cylinder", (0.5, 4))  # along Z, centred
+    np.testing.assert_allclose(cylinder.bounds, [[-0.5, -0.5, -2], [0.5, 0.5, 2]], atol=1e-12)
+    assert len(cylinder.faces) == 4 * meshes.SEGMENTS
+    sphere = primitive_mesh("sphere", (2,))
+    assert np.allclose(np.linalg.norm(sphere.vertices, axis=1), 2)
+    assert sphere.is_watertight and cylinder.is_watertight
+    with pytest.raises(ValueError):
+        primitive_mesh("capsule", (1, 2))
+    with pytest.raises(ValueError):
+        primitive_mesh("box", (1, 2))
+
+
+# -------------------------------------------------------------------------------- COLLADA
+
+
+def test_collada_default_keeps_node_transforms_and_ignores_unit_and_up_axis(tmp_path):
+    path = collada(tmp_path, unit='<unit name="millimeter" meter="0.001"/>',
+                   up="<up_axis>Z_UP</up_axis>", matrix="1 0 0 10 0 1 0 0 0 0 1 0 0 0 0 1")
+    vertices = load_mesh(path).vertices
+    np.testing.assert_allclose(sorted(vertices.tolist()), [[10, 0, 3], [10, 2, 0], [11, 0, 0]])
+
+
+def test_collada_assimp_and_z_up_conventions(tmp_path):
+    path = collada(tmp_path, unit='<unit meter="0.001"/>', up="<up_axis>Z_UP</up_axis>")
+    assimp = load_mesh(path, collada="assimp").vertices  # (x, y, z) -> (x, z, -y), in metres
+    np.testing.assert_allclose(sorted(assimp.tolist()),
+                               sorted([[0.001, 0, 0], [0, 0, -0.002], [0, 0.003, 0]]))
+    z_up = load_mesh(path, collada="z_up").vertices  # already Z-up: only the unit
+    np.testing.assert_allclose(sorted(z_up.tolist()),
+                               sorted([[0.001, 0, 0], [0, 0.002, 0], [0, 0, 0.003]]))
+    y_up = collada(tmp_path, name="y.dae")  # no <up_axis>: Y_UP by the spec
+    np.testing.assert_allclose(collada_frame(y_up, "z_up")[:3, :3],
+                               [[1, 0, 0], [0, 0, -1], [0, 1, 0]])
+    np.testing.assert_array_equal(collada_frame(y_up, "assimp"), np.eye(4))
+    with pytest.raises(ValueError):
+        load_mesh(path, collada="blender")
+
+
+def test_collada_convention_constant_is_the_default(tmp_path, monkeypatch):
+    path = collada(tmp_path, up="<up_axis>Z_UP</up_axis>")
+    monkeypatch.setattr(meshes, "COLLADA_CONVENTION", "assimp")
+    np.testing.assert_allclose(load_mesh(path).bounds, [[0, 0, -2], [1, 3, 0]])
+
+
+def test_corpus_y_up_files_are_z_up_inside():
+    """Evidence for the "nodes" default: TIAGo's (Y_UP-labelled, ROS) base is 0.295 m high
+    along file Z, and the ioclab desk (Y_UP) is 0.74 m high along Z with an identity Home in
+    OMPL_geo_demos/MADAR/madar_full.xml; only the big ioclab table has its height on Y, and
+    its Home there is a 120 degree turn about (1, 1, 1), which takes Y to Z."""
+    needs_corpus()
+    base = load_mesh(MODELS / "robots/tiago/tiago/meshes/base/base_collision.dae")
+    np.testing.assert_allclose(base.extents, [0.538, 0.538, 0.295], atol=1e-3)
+    desk = load_mesh(MODELS / "obstacles/ioclab/ioclab_files/desk.dae")
+    assert abs(desk.bounds[1, 2] - 0.74) < 1e-3 and abs(desk.bounds[0, 2]) < 1e-3
+    table = load_mesh(MODELS / "obstacles/ioclab/ioclab_files/white_table_995_1195_765.dae")
+    assert abs(table.bounds[1, 1] - 0.765) < 1e-3 and abs(table.bounds[0, 1]) < 1e-3
+
+
+def test_collada_colours_come_from_materials():
+    needs_corpus()
+    parts = load_mesh_parts(MODELS / "obstacles/ioclab/ioclab_files/chair.dae")
+    colours = {rgba for _, rgba in parts}
+    assert len(colours) > 1 and all(len(c) == 4 and 0 <= min(c) <= max(c) <= 1 for c in colours)
+
+
+def test_collada_that_pycollada_rejects_is_retried_without_lines():
+    needs_corpus()
+    # its <lines> have <input>s without offset: pycollada raises TypeError, Assimp reads 0
+    mesh = load_mesh(MODELS / "obstacles/ioclab/ioclab_files/steel_cupboard.dae")
+    assert len(mesh.faces) == 928
+    np.testing.assert_allclose(mesh.extents, [0.42, 1.95, 0.915], atol=1e-3)
+
+
+# ---------------------------------------------------------------------------------- corpus
+
+
+@pytest.mark.parametrize("name", referenced_meshes(".stl", ".dae") or ["(corpus missing)"])
+def test_every_referenced_stl_and_dae_loads(name):
+    needs_corpus()
+    mesh = load_mesh(MODELS / name)
+    assert len(mesh.faces) > 0 and len(mesh.vertices) > 0
+    assert np.isfinite(mesh.vertices).all() and (mesh.faces < len(mesh.vertices)).all()
+    assert 1e-4 < mesh.scale < 5e3  # metres (ioclab_layout is in centimetres: 0.01 in the XML)
+
+
+def test_corpus_references_meshes_of_every_kind():
+    needs_corpus()
+    kinds = {Path(n).suffix for n in referenced_meshes(".stl", ".dae", ".iv", ".wrl")}
+    assert kinds == {".stl", ".dae", ".iv", ".wrl"}
+    assert len(referenced_meshes(".stl", ".dae")) >= 100
+
+
+def test_every_referenced_inventor_file_loads_with_its_colours():
+    needs_corpus()
+    for name in referenced_meshes(".iv", ".wrl"):
+        parts = load_mesh_parts(MODELS / name)
+        assert parts and all(rgba is not None for _, rgba in parts), name
+
+
+# ---------------------------------------------------------------------------------- errors
+
+
+def test_unknown_suffix_names_it_and_the_supported_ones(tmp_path):
+    path = tmp_path / "model.3ds"
+    path.write_bytes(b"\x00" * 10)
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert info.value.file == str(path) and "'.3ds'" in info.value.message
+    assert all(suffix in info.value.message for suffix in SUPPORTED_SUFFIXES)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(MissingFileError) as info:
+        load_mesh(tmp_path / "nowhere.stl")
+    assert info.value.file.endswith("nowhere.stl")
+
+
+def test_files_without_triangles_are_errors(tmp_path):
+    empty_iv = tmp_path / "empty.iv"
+    empty_iv.write_text(IV + "Separator { Material { diffuseColor 1 0 0 } Info { } }")
+    empty_stl = tmp_path / "empty.stl"
+    empty_stl.write_bytes(b"\x00" * 80 + struct.pack("<I", 0))
+    for path in (empty_iv, empty_stl):
+        with pytest.raises(MeshError) as info:
+            load_mesh(path)
+        assert info.value.file == str(path) and "no triangles" in info.value.message
+
+
+def test_broken_files_are_mesh_errors_naming_the_file(tmp_path):
+    for name, data in (("broken.dae", b"<COLLADA><library_geometries>"),
+                       ("broken.stl", b"solid x\n facet normal 0 0 1\n outer loop\n vertex 1 2\n"),
+                       ("broken.ply", b"ply\nformat ascii 1.0\nelement vertex 3\n")):
+        path = tmp_path / name
+        path.write_bytes(data)
+        with pytest.raises(MeshError) as info:
+            load_mesh(path)
+        assert info.value.file == str(path), name
+
+
+def test_parse_errors_keep_their_line(tmp_path):
+    path = tmp_path / "bad.wrl"
+    path.write_text(IV + "Separator {\n  Cube { width 1 depth two }\n}\n")
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert info.value.file == str(path) and info.value.line == 3
+    assert str(info.value).startswith(f"{path}:3: ")
+
+
+def test_bad_scale(tmp_path):
+    path = tmp_path / "cube.iv"
+    path.write_text(IV + "Cube {}")
+    for scale in ((1, 0, 1), (1, 2), (1, float("nan"), 1)):
+        with pytest.raises(MeshError):
+            load_mesh(path, scale=scale)
