@@ -1,0 +1,209 @@
+"""The planner runner: missing, crashing and hanging planners are clear errors; no process survives."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from kauthpy.errors import KauthpyError
+from kauthpy.task import runner
+from kauthpy.task.engine import ExternalPlanner, TaskStatus
+from kauthpy.task.errors import PlannerCrashError, PlannerNotFoundError, PlannerTimeoutError
+from kauthpy.task.fast_downward import FastDownward
+
+from test_task_pddl import PROBE, corpus
+
+pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="process groups: Linux")
+
+
+def script(tmp_path: Path, name: str, body: str) -> Path:
+    path = tmp_path / name
+    path.write_text("#!/bin/sh\n" + textwrap.dedent(body))
+    path.chmod(0o755)
+    return path
+
+
+def sleeper(tmp_path: Path) -> tuple[Path, Path]:
+    """A 'planner' that records its pid (= its process group), starts a child and sleeps."""
+    pidfile = tmp_path / "pgid"
+    exe = script(tmp_path, "sleepy-planner", f"""\
+        echo $$ > {pidfile}
+        sleep 300 &
+        echo "searching..."
+        sleep 300
+        """)
+    return exe, pidfile
+
+
+def live_members(pgid: int) -> list[int]:
+    """Processes of the group that are not zombies (read from /proc)."""
+    out = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+        except OSError:
+            continue
+        fields = stat.rsplit(")", 1)[1].split()
+        if int(fields[2]) == pgid and fields[0] != "Z":
+            out.append(int(entry.name))
+    return out
+
+
+def assert_group_gone(pgid: int) -> None:
+    assert live_members(pgid) == []
+    with pytest.raises(ProcessLookupError):               # not even a zombie is left
+        os.killpg(pgid, 0)
+
+
+def test_result_carries_output_and_files(tmp_path):
+    exe = script(tmp_path, "echo-planner", """\
+        cat domain.pddl > plan
+        echo out; echo err >&2
+        exit 3
+        """)
+    res = runner.run("echo", lambda d: [exe], time_limit=10, inputs={"domain.pddl": "(move a b)\n"},
+                     outputs=["plan*"], ok_codes={0, 3})
+    assert res.returncode == 3 and res.stdout == "out\n" and res.stderr == "err\n"
+    assert res.files == {"plan": "(move a b)\n"}
+    assert not runner.group_alive(res.pgid)
+
+
+def test_missing_executable_is_a_clear_error(tmp_path):
+    with pytest.raises(PlannerNotFoundError) as info:
+        runner.run("ghost", ["kauthpy-no-such-planner", "x"], time_limit=5, hint="pip install ghost")
+    assert "ghost" in str(info.value) and "not found" in str(info.value)
+    assert "pip install ghost" in str(info.value)
+    with pytest.raises(PlannerNotFoundError):
+        runner.run("ghost", [str(tmp_path / "nothing")], time_limit=5)
+    (tmp_path / "plain").write_text("not executable")
+    with pytest.raises(PlannerNotFoundError) as info:
+        runner.run("plain", [str(tmp_path / "plain")], time_limit=5)
+    assert "not an executable" in str(info.value)
+
+
+def test_crash_exit_139_is_a_clear_error(tmp_path):
+    exe = script(tmp_path, "crashy", "echo 'Segmentation fault (core dumped)' >&2\nexit 139\n")
+    with pytest.raises(PlannerCrashError) as info:
+        runner.run("crashy", [exe], time_limit=10, ok_codes={0})
+    err = info.value
+    assert isinstance(err, KauthpyError) and err.returncode == 139
+    assert "crashed" in str(err) and "SIGSEGV" in str(err) and "Segmentation fault" in str(err)
+
+
+def test_killed_by_signal_is_a_crash(tmp_path):
+    exe = script(tmp_path, "suicidal", "kill -SEGV $$\n")
+    with pytest.raises(PlannerCrashError) as info:
+        runner.run("suicidal", [exe], time_limit=10)
+    assert "killed by SIGSEGV" in str(info.value)
+
+
+def test_timeout_kills_the_planner_and_its_child(tmp_path):
+    exe, pidfile = sleeper(tmp_path)
+    start = time.monotonic()
+    with pytest.raises(PlannerTimeoutError) as info:
+        runner.run("sleepy", [exe], time_limit=0.5)
+    assert time.monotonic() - start < 5
+    err = info.value
+    assert "sleepy" in str(err) and "0.5 s" in str(err) and "searching..." in err.log
+    assert err.pgid == int(pidfile.read_text())
+    assert_group_gone(err.pgid)
+    assert not runner._LIVE
+
+
+def test_keyboard_interrupt_kills_the_group(tmp_path):
+    exe, pidfile = sleeper(tmp_path)
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+    old = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, 0.5)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            runner.run("sleepy", [exe], time_limit=60)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+    assert_group_gone(int(pidfile.read_text()))
+
+
+def test_stragglers_are_killed_after_a_normal_exit(tmp_path):
+    pidfile = tmp_path / "child"
+    exe = script(tmp_path, "leaky", f"sleep 300 &\necho $! > {pidfile}\nexit 0\n")
+    res = runner.run("leaky", [exe], time_limit=10)
+    assert res.returncode == 0
+    assert_group_gone(res.pgid)
+
+
+def test_interpreter_exit_kills_live_groups(tmp_path):
+    exe, pidfile = sleeper(tmp_path)
+    code = textwrap.dedent(f"""
+        import threading, time, pathlib
+        from kauthpy.task import runner
+        t = threading.Thread(target=runner.run, args=("sleepy", [{str(exe)!r}]),
+                             kwargs={{"time_limit": 300}}, daemon=True)
+        t.start()
+        while not pathlib.Path({str(pidfile)!r}).exists():
+            time.sleep(0.01)
+        time.sleep(0.1)
+    """)
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=60,
+                   cwd=Path(__file__).resolve().parents[1])
+    pgid = int(pidfile.read_text())
+    deadline = time.monotonic() + 5
+    while live_members(pgid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert live_members(pgid) == []                      # zombies there belong to pid 1
+
+
+class ScriptPlanner(ExternalPlanner):
+    """A backend whose 'planner' is a script: what the engine makes of crashes and timeouts."""
+
+    name = "script"
+    features = frozenset({"strips", "typing", "negative-preconditions"})
+    exit_codes = {0: TaskStatus.SOLVED_SATISFICING, 10: TaskStatus.UNSOLVABLE_PROVEN}
+    grace = 0.0
+
+    def __init__(self, exe: Path):
+        self.exe = exe
+
+    def command(self, domain, problem, plan_file, time_limit):
+        return [str(self.exe), str(domain), str(problem), str(plan_file)]
+
+
+def test_engine_turns_crash_and_timeout_into_results_and_errors(tmp_path):
+    domain, problem = corpus(PROBE / "classical_domain.pddl"), PROBE / "classical_problem.pddl"
+    crash = ScriptPlanner(script(tmp_path, "crash", "exit 139\n"))
+    result = crash.solve(domain, problem, 10)
+    assert result.status is TaskStatus.INTERNAL_ERROR and result.plan is None
+    with pytest.raises(PlannerCrashError, match="exit code 139"):
+        result.raise_for_status()
+    exe, pidfile = sleeper(tmp_path)
+    result = ScriptPlanner(exe).solve(domain, problem, 0.5)
+    assert result.status is TaskStatus.TIMEOUT
+    with pytest.raises(PlannerTimeoutError):
+        result.raise_for_status()
+    assert_group_gone(int(pidfile.read_text()))
+    ok = ScriptPlanner(script(tmp_path, "ok", 'echo "(pick tiago can1 countera)" > "$3"\n'))
+    result = ok.solve(domain, problem, 10)
+    assert result.solved and str(result.plan.actions[0]) == "(pick tiago can1 countera)"
+    empty = ScriptPlanner(script(tmp_path, "noplan", "exit 0\n"))
+    assert empty.solve(domain, problem, 10).status is TaskStatus.INTERNAL_ERROR
+
+
+def test_fast_downward_wrapper_with_a_crashing_or_missing_driver(tmp_path):
+    domain, problem = corpus(PROBE / "classical_domain.pddl"), PROBE / "classical_problem.pddl"
+    fake = script(tmp_path, "fake-downward", "echo 'search: Segmentation fault' >&2\nexit 139\n")
+    result = FastDownward(driver=fake).solve(domain, problem, 10)
+    assert result.status is TaskStatus.INTERNAL_ERROR
+    assert "fast-downward crashed" in result.message and "Segmentation fault" in result.message
+    with pytest.raises(PlannerNotFoundError):
+        FastDownward(driver=tmp_path / "missing-driver").solve(domain, problem, 10)
