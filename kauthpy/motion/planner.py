@@ -1,0 +1,275 @@
+"""solve(): one motion query with Kautham's semantics, returning a MotionResult.
+
+Order of work, as Kautham's omplPlanner::trySolve: build the SE3 x R^n space, set the longest
+valid segment, check init/goal, run SimpleSetup.solve (timed alone), then `_Simplify Solution`
+(0 none, 1 smoothBSpline(path, 5), else simplifySolution(); see simplify.py), then
+PathGeometric.interpolate().
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import time
+import warnings
+from collections.abc import Mapping
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from kauthpy.errors import PlannerError
+from kauthpy.motion.params import SAMPLER, KauthpyWarning, resolve_params, simplify_mode
+from kauthpy.motion.problem import MotionProblem
+from kauthpy.motion.projection import LOCKED_WIDTH
+from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
+from kauthpy.motion.registry import PlannerEntry, available, get_planner
+from kauthpy.motion.result import MotionResult, MotionStatus
+from kauthpy.motion.simplify import simplify_path
+from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, ValidSampler,
+                                     install_samplers)
+from kauthpy.motion.space import (CheckCounter, EdgeResolution, Layout, MotionChecker, OmplSpace,
+                                  edge_resolution, ompl_validity_fn, path_length)
+
+_STATUS = {
+    "EXACT_SOLUTION": MotionStatus.EXACT,
+    "APPROXIMATE_SOLUTION": MotionStatus.APPROXIMATE,
+    "TIMEOUT": MotionStatus.TIMEOUT,
+    "INVALID_START": MotionStatus.INVALID_START,
+    "INVALID_GOAL": MotionStatus.INVALID_GOAL,
+    "UNRECOGNIZED_GOAL_TYPE": MotionStatus.UNRECOGNIZED_GOAL_TYPE,
+    "INFEASIBLE": MotionStatus.INFEASIBLE,
+    "CRASH": MotionStatus.CRASH,
+    "ABORT": MotionStatus.ABORT,
+}
+
+
+@contextlib.contextmanager
+def ompl_log_level(level):
+    """Temporarily change OMPL's global log level."""
+    old = ou.getLogLevel()
+    ou.setLogLevel(level)
+    try:
+        yield
+    finally:
+        ou.setLogLevel(old)
+
+
+def seed_ompl(seed: int) -> int:
+    """Reseed OMPL's global seed generator with a value derived from seed; return that value.
+
+    ompl.util.RNG.setSeed after the first RNG was created does not change RNGs that already
+    exist (OMPL then logs "Random number generation already started", silenced here) but it does
+    reseed the generator every new RNG draws its seed from.  solve() creates all its OMPL objects
+    (planner, samplers, PathSimplifier) after this call, so its runs repeat within a process too.
+    """
+    ompl_seed = seed % 2_000_000_000 + 1  # OMPL ignores 0 and keeps 32 bits
+    with ompl_log_level(ou.LOG_NONE):
+        ou.RNG.setSeed(ompl_seed)
+    return ompl_seed
+
+
+def control_image_rank(cmap: ControlMap, layout: Layout, rng: np.random.Generator, points: int = 4,
+                       h: float = 1e-6) -> tuple[int, int]:
+    """(rank of d conf / d controls over a few random points, dimension of the OMPL box).
+
+    Locked coordinates (bounds no wider than 0.001) do not count; an SE3 rotation counts 3.
+    """
+    free_lin = [i for i in layout.lin_idx if layout.hi[i] - layout.lo[i] > LOCKED_WIDTH]
+    box_dim = len(free_lin) + 3 * len(layout.quat_idx)
+    free_c = np.setdiff1d(np.arange(cmap.p), cmap.frozen)
+    best = 0
+    for _ in range(points):
+        c = cmap.freeze(rng.uniform(0.05, 0.95, cmap.p))
+        q0 = cmap.conf(c)
+        cols = []
+        for k in free_c:
+            c2 = c.copy()
+            c2[k] += h
+            dq = (cmap.conf(c2) - q0) / h
+            parts = [dq[free_lin]]
+            for qi in layout.quat_idx:
+                v = dq[qi]
+                parts.append(v - (v @ q0[qi]) * q0[qi])
+            cols.append(np.concatenate(parts))
+        if cols:
+            J = np.array(cols).T
+            best = max(best, int(np.linalg.matrix_rank(J, tol=1e-6 * max(1.0, np.abs(J).max()))))
+    return best, box_dim
+
+
+def _status_of(ps) -> MotionStatus:
+    return _STATUS.get(ps.getStatus().name, MotionStatus.UNKNOWN)
+
+
+def _rows(osp: OmplSpace, path) -> np.ndarray:
+    return np.array([osp.conf(path.getState(i)) for i in range(path.getStateCount())])
+
+
+def _empty(dim: int) -> np.ndarray:
+    return np.zeros((0, dim))
+
+
+def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str] | None = None, *,
+          time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
+          strict_params: bool = False, box_sampling: str = "refuse") -> MotionResult:
+    """Plan init -> goal with a Kautham-named planner and Kautham parameter keys.
+
+    time_limit None means `_Max Planning Time`.  seed None draws one (reported in the result).
+    resolution "default" (kauthpy's, finer) or "kautham" (Kautham's exact rule).  box_sampling
+    "refuse" raises PlannerError when a planner that can only sample OMPL's SE3 x R^n box is
+    asked to plan a problem whose control set reaches less than that box; "allow" runs it anyway
+    (its path may then leave the control set; the result notes it).
+    """
+    entry = get_planner(planner)
+    p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
+    limit = float(p["_Max Planning Time"] if time_limit is None else time_limit)
+    if not (limit > 0 and math.isfinite(limit)):
+        raise PlannerError(f"time limit must be a positive number of seconds, got {time_limit!r}")
+    if box_sampling not in ("refuse", "allow"):
+        raise PlannerError(f"box_sampling must be 'refuse' or 'allow', got {box_sampling!r}")
+    notes: list[str] = []
+    if p["_Incremental (0/1)"] == 1:
+        notes.append("_Incremental (0/1) = 1 ignored: kauthpy solves every query from scratch")
+    if seed is None:
+        seed = int(np.random.SeedSequence().generate_state(1)[0] & 0x7FFFFFFF)
+    seed = int(seed)
+    rng = np.random.default_rng(seed)
+    ompl_seed = seed_ompl(seed)
+
+    layout = Layout(problem.robots)
+    if not layout.weights_uniform:
+        notes.append("non-uniform joint weights: kauthpy's metric uses them, OMPL's C++ side "
+                     "(simplifier, C++ planners) cannot")
+    osp = OmplSpace(layout)
+    res = edge_resolution(layout, mode=resolution, range_value=p.get("Range"), range_rule=entry.range_rule)
+    leaf_lengths = osp.apply_resolution(res)
+    counter = CheckCounter()
+    checker = MotionChecker(layout, problem, leaf_lengths, counter)
+    cmap = ControlMap(problem, layout)
+    kind = int(p.get(SAMPLER.key, 0) or 0)
+    sampler = StateSampler(cmap, rng)
+    vsampler = ValidSampler(cmap, checker, rng, kind)
+    installed = install_samplers(osp.space, osp.si, sampler, vsampler, layout.dim)
+
+    if not entry.samples_control_set and not installed["state_sampler"]:
+        rank, box_dim = control_image_rank(cmap, layout, rng)
+        if rank < box_dim:
+            msg = (f"{planner} (ompl {entry.ompl_class}) samples the whole SE3 x R^n box: this ompl wheel binds no "
+                   f"StateSpace.setStateSamplerAllocator to give it Kautham's control-set sampler, and this "
+                   f"problem's controls reach a {rank}-dimensional part of the {box_dim}-dimensional box")
+            if box_sampling == "refuse":
+                alts = ", ".join(n for n, e in available().items() if e.samples_control_set)
+                raise PlannerError(msg + f"; planners that sample the control set: {alts}")
+            notes.append(msg + "; run anyway (box_sampling='allow'), the path may leave the control set")
+
+    common = dict(planner=planner, seed=seed, params=p, backend=entry.backend,
+                  edge_resolution=_resolution_dict(res, leaf_lengths, layout),
+                  sampler=SAMPLER_NAMES.get(kind, "random") if SAMPLER.key in p else "uniform",
+                  ompl_seed=ompl_seed)
+    for label, row, status in (("init", problem.init, MotionStatus.INVALID_START),
+                               ("goal", problem.goal, MotionStatus.INVALID_GOAL)):
+        if not checker.valid(row):
+            reason = "out of bounds" if not layout.in_bounds(row) else "in collision"
+            return MotionResult(status=status, solve_time=0.0, notes=tuple(notes + [f"{label} conf {reason}"]),
+                                collision_checks=0, **common)
+
+    with ompl_log_level(ou.LOG_WARN):
+        return _run(problem, entry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
+                    notes, common)
+
+
+def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layout) -> dict:
+    d = res.to_dict()
+    d["leaf_lengths"] = {leaf.name: float(v) for leaf, v in zip(layout.leaves, leaf_lengths)}
+    return d
+
+
+def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
+         notes, common) -> MotionResult:
+    ctx = PlanningContext(problem, layout, osp, checker, sampler, vsampler, rng, problem.init, problem.goal)
+    # set on the SpaceInformation itself: its binding then lets the GC see the callback cycle
+    osp.si.setStateValidityChecker(ompl_validity_fn(osp, problem.is_valid, counter))
+    ss = og.SimpleSetup(osp.si)
+    ss.setStartAndGoalStates(osp.state(problem.init), osp.state(problem.goal))
+    planner_obj = entry.build(ctx, osp.si, p)
+    ss.setPlanner(planner_obj)
+    try:
+        try:
+            ss.setup()
+        except RuntimeError as e:  # an OMPL exception from the planner's setup
+            raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: {e}; "
+                               f"supported alternatives: {', '.join(available())}") from None
+        counter.calls = 0
+        ps = ss.solve(limit)
+        solve_time = float(ss.getLastPlanComputationTime())
+        checks = counter.calls
+        status = _status_of(ps)
+        eff = _effective_params(entry, p, planner_obj)
+        stats: dict = {}
+        if isinstance(planner_obj, PyPlanner):
+            out = planner_obj.outcome
+            num_states = out.num_states if out else 0
+            stats.update(out.stats if out else {})
+        elif entry.ompl_class == "BITstar":
+            num_states = 0  # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
+            notes.append("num_states unavailable for BIT* (its PlannerData leaks the space in this wheel)")
+        else:
+            pd = ob.PlannerData(osp.si)
+            ss.getPlannerData(pd)
+            num_states = int(pd.numVertices())
+        if entry.name == "omplKPIECE":
+            notes.append("ompl's KPIECE1, not Kautham's multi-step myKPIECE1: maxNumSteps has no effect")
+        dim = layout.dim
+        result = dict(status=status, solve_time=solve_time, num_states=num_states, collision_checks=checks,
+                      notes=tuple(notes), stats=stats, **{**common, "params": eff})
+        if status is MotionStatus.APPROXIMATE and ss.haveSolutionPath():
+            approx = _rows(osp, ss.getSolutionPath())
+            diff = float(ss.getProblemDefinition().getSolutionDifference())
+            return MotionResult(approx_path=approx, approx_difference=diff,
+                                raw_length=path_length(layout, approx), path=_empty(dim), **result)
+        if status is not MotionStatus.EXACT or not ss.haveExactSolutionPath():
+            if status is MotionStatus.EXACT:
+                result["status"] = MotionStatus.UNKNOWN
+            return MotionResult(path=_empty(dim), **result)
+        path = og.PathGeometric(ss.getSolutionPath())
+        raw = _rows(osp, path)
+        mode = simplify_mode(p["_Simplify Solution"])
+        calls0 = counter.calls
+        t0 = time.perf_counter()
+        sst = simplify_path(mode, ss.getPathSimplifier(), path, osp, checker)
+        simplify_time = time.perf_counter() - t0 if mode != "none" else 0.0
+        stats.update(simplify_checks=counter.calls - calls0, simplify_steps=sst.primitives,
+                     simplify_undone=sst.reverted)
+        path.interpolate()
+        final = _rows(osp, path)
+        return MotionResult(raw_path=raw, raw_length=path_length(layout, raw), path=final,
+                            length=path_length(layout, final), simplify_time=simplify_time, simplify=mode,
+                            **result)
+    finally:
+        osp.si.clearValidStateSamplerAllocator()
+        if isinstance(planner_obj, PyPlanner):
+            planner_obj.ctx = None
+        ss.clear()
+
+
+def _effective_params(entry: PlannerEntry, p: dict, planner_obj) -> dict:
+    """The parameter values the planner really used (automatic ones filled in)."""
+    eff = dict(p)
+    if "Range" in eff:
+        if isinstance(planner_obj, PyPlanner) and hasattr(planner_obj, "max_distance"):
+            eff["Range"] = float(planner_obj.max_distance)
+        elif hasattr(planner_obj, "getRange"):
+            eff["Range"] = float(planner_obj.getRange())
+    if "Cell Size" in eff and hasattr(planner_obj, "getProjectionEvaluator"):
+        eff["Cell Size"] = float(planner_obj.getProjectionEvaluator().getCellSizes()[0])
+    if "MinGrowTime" in eff and hasattr(planner_obj, "min_grow_time"):
+        eff["MinGrowTime"] = float(planner_obj.min_grow_time)
+    return eff
+
+
+def warn_notes(result: MotionResult) -> None:
+    """Emit a KauthpyWarning for each note of a result."""
+    for n in result.notes:
+        warnings.warn(n, KauthpyWarning, stacklevel=2)
