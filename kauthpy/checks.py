@@ -28,13 +28,13 @@ class CheckReport:
 
 
 def _planner(problem, report: CheckReport) -> None:
-    from .motion.params import parse_params
-    from .motion.registry import lookup
+    from .motion.params import resolve_params
+    from .motion.registry import get_planner
     from .planning import planner_params
 
     name = problem.planner.name
     try:
-        lookup(name)
+        get_planner(name)
     except KauthpyError as e:
         e.file, e.line, e.element = str(problem.file), problem.planner.line, "Name"
         report.errors.append(e)
@@ -42,7 +42,7 @@ def _planner(problem, report: CheckReport) -> None:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            parse_params(name, planner_params(problem), strict=False)
+            resolve_params(name, planner_params(problem), strict=False)
         except KauthpyError as e:
             e.file = e.file or str(problem.file)
             report.errors.append(e)

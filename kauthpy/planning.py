@@ -9,6 +9,7 @@ import numpy as np
 from .collision.pybullet_world import PybulletWorld
 from .errors import QueryError
 from .model.problem import Problem
+from .motion.params import resolve_params
 from .motion.planner import solve
 from .motion.problem import MotionProblem, RobotLayout
 from .motion.result import MotionResult
@@ -30,7 +31,7 @@ class PlanOutcome:
     def to_dict(self) -> dict:
         d = self.result.to_dict()
         d["validated"] = not self.failures
-        d["validation_failures"] = [list(map(float, f)) if isinstance(f, (tuple, list)) else str(f)
+        d["validation_failures"] = [{"index": f.index, "t": f.t, "reason": f.reason}
                                     for f in self.failures]
         d["solved"] = self.solved
         return d
@@ -72,7 +73,7 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
                              file=str(problem.file), line=problem.spec.query.line, element="Query")
     return MotionProblem(robots=robot_layouts(problem), num_controls=rc.size,
                          controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
-                         is_valid_batch=getattr(world, "is_valid_batch", None))
+                         is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds)
 
 
 def planner_params(problem: Problem) -> dict[str, str]:
@@ -88,14 +89,13 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
     world = world or PybulletWorld(problem)
     try:
         mp = motion_problem(problem, world, init_controls, goal_controls)
-        file_params = planner_params(problem)
-        merged = dict(file_params)
-        merged.update(params or {})
         name = planner or problem.planner.name
-        if planner and planner != problem.planner.name:
-            merged = dict(params or {})         # another planner: the file's parameters do not apply
-        result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution,
-                       strict_params=False)
+        # the file's parameters belong to the file's planner; another planner starts from defaults
+        merged = dict(planner_params(problem)) if name == problem.planner.name else {}
+        if params:
+            resolve_params(name, params, strict=True)   # user overrides: unknown keys are errors
+            merged.update(params)
+        result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
         failures = []
         if result.path is not None and len(result.path):
             failures = validate_path(mp, result.path, result.edge_resolution)

@@ -112,17 +112,17 @@ class Kautham:
     # -- planner ----------------------------------------------------------------------------
     def set_planner(self, name: str) -> None:
         """Choose a planner by its Kautham name, with its default parameters."""
-        from .motion.registry import lookup
+        from .motion.registry import get_planner
 
-        lookup(name)
+        get_planner(name)
         self.planner, self.params = name, {}
 
     def set_planner_parameter(self, key: str, value) -> None:
         """Set one planner parameter by its Kautham key (validated now)."""
-        from .motion.params import parse_params
+        from .motion.params import resolve_params
 
         trial = dict(self.params, **{key: str(value)})
-        parse_params(self.planner, trial, strict=True)
+        resolve_params(self.planner, trial, strict=True)
         self.params = trial
 
     def solve(self, time_limit: float | None = None, seed: int | None = None) -> bool:

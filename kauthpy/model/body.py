@@ -45,6 +45,25 @@ class Body:
 
     def home_limits(self) -> np.ndarray:
         """Base translation ranges in the Home frame: unsorted corners, [0,0] where they coincide."""
+        key = (self.home.tobytes(), self.limits.tobytes())
+        cached = self.__dict__.get("_home_limits")
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        value = self._home_limits()
+        self.__dict__["_home_limits"] = (key, value)
+        return value
+
+    def home_rotation(self) -> np.ndarray:
+        """3x3 rotation of the Home pose (cached until the Home changes)."""
+        key = self.home.tobytes()
+        cached = self.__dict__.get("_home_rot")
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        value = quat_to_matrix(self.home[3:])
+        self.__dict__["_home_rot"] = (key, value)
+        return value
+
+    def _home_limits(self) -> np.ndarray:
         r = quat_to_matrix(self.home[3:]).astype(np.float32)
         pos = self.home[:3].astype(np.float32)
         lo_w = self.limits[:, 0].astype(np.float32)

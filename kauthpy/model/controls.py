@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import ControlError
 from ..formats.controls_xml import ControlSetSpec
 from .body import SE3_DOFS, Body
-from .se3 import quat_mul, quat_to_matrix
+from .se3 import quat_mul
 
 
 @dataclass
@@ -99,9 +99,9 @@ def base_pose(body: Body, p6: np.ndarray) -> np.ndarray:
         a, b = math.sqrt(u1), math.sqrt(1.0 - u1)
         q_local = np.array([math.sin(2 * math.pi * u2) * a, math.cos(2 * math.pi * u2) * a,
                             math.sin(math.pi * u3) * b, math.cos(math.pi * u3) * b])
-    pos = body.home[:3] + quat_to_matrix(body.home[3:]) @ local
+    pos = body.home[:3] + body.home_rotation() @ local
     q = quat_mul(body.home[3:], q_local)
-    n = np.linalg.norm(q)
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
     return np.concatenate([pos, q / n if n > 0 else q])
 
 
