@@ -36,7 +36,7 @@ log = logging.getLogger(__name__)
 # facets around cylinders, cones and spheres; spheres have SEGMENTS // 2 bands pole to pole, so
 # poles, equator and the axis points lie on the true surface. Coin's own tessellation depends
 # on SoComplexity and is not reproduced.
-SEGMENTS = 32
+SEGMENTS = 20
 
 _GRAMMAR = r"""
 start: _top*

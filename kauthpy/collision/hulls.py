@@ -1,0 +1,224 @@
+"""Collision geometry of a link for the engine: one concave mesh, or convex pieces kept as .obj files."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from ..errors import MeshError, ModelError
+from ..geometry import meshes
+from ..geometry.meshes import load_mesh, primitive_mesh
+from ..model.robot import Geometry, Link
+
+DECOMPOSITIONS = ("parts", "hull", "vhacd")
+CACHE_VERSION = "1"         # bump when the way pieces are computed changes
+
+Piece = tuple[np.ndarray, np.ndarray]          # (k, 3) vertices, (m, 3) faces, in the link frame
+
+
+def geometry_mesh(g: Geometry) -> trimesh.Trimesh:
+    """One collision geometry as a triangle mesh in its link frame."""
+    if g.kind == "mesh":
+        mesh = load_mesh(g.path, g.scale)
+    else:
+        try:
+            mesh = primitive_mesh(g.kind, g.size)
+        except ValueError as exc:
+            raise ModelError(str(exc)) from None
+    mesh.apply_transform(g.origin)
+    return mesh
+
+
+def link_trimesh(link: Link) -> trimesh.Trimesh | None:
+    """All collision geometries of a link as one triangle mesh in the link frame (None if empty)."""
+    meshes_ = [m for m in (geometry_mesh(g) for g in link.collision) if len(m.faces)]
+    if not meshes_:
+        return None
+    if len(meshes_) == 1:
+        return meshes_[0]
+    return trimesh.util.concatenate(meshes_)
+
+
+def default_cache_dir() -> Path:
+    """Where convex pieces are kept: $KAUTHPY_CACHE/collision, else ~/.cache/kauthpy/collision."""
+    root = os.environ.get("KAUTHPY_CACHE")
+    if root:
+        return Path(root) / "collision"
+    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "kauthpy" / "collision"
+
+
+class HullCache:
+    """Convex pieces of link geometry, computed once and kept on disk as .obj files (one object a piece).
+
+    decompose: "parts" (default) — the convex hull of each connected part of each mesh geometry
+    (coincident vertices welded first), dropping parts that lie inside another part's hull;
+    "hull" — one convex hull per collision geometry; "vhacd" — a V-HACD decomposition of each
+    mesh geometry. URDF primitives are always one hull (they are convex).
+    """
+
+    def __init__(self, cache_dir: str | Path | None = None, decompose: str = "parts"):
+        if decompose not in DECOMPOSITIONS:
+            raise ModelError(f"unknown convex decomposition '{decompose}' (choose one of "
+                             f"{', '.join(DECOMPOSITIONS)})")
+        self.decompose = decompose
+        self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+        try:
+            self.dir.mkdir(parents=True, exist_ok=True)
+            probe = self.dir / f".probe-{os.getpid()}"
+            probe.write_text("")
+            probe.unlink()
+        except OSError:
+            self.dir = Path(tempfile.mkdtemp(prefix="kauthpy-collision-"))
+
+    def link_obj(self, link: Link) -> Path | None:
+        """The .obj file of a link's convex pieces (computed on first use), or None if it has none."""
+        path = self.dir / f"link-{self._key(link)}.obj"
+        if path.is_file():
+            return path if path.stat().st_size else None
+        pieces = self._compute(link)
+        _write_obj(path, pieces)
+        return path if pieces else None
+
+    def pieces(self, link: Link) -> list[Piece]:
+        """Convex pieces (vertices, hull faces) of a link's collision geometry, in the link frame."""
+        path = self.link_obj(link)
+        return _read_obj(path) if path is not None else []
+
+    def write_obj(self, pieces: list[Piece], tag: str) -> Path:
+        """A content-addressed .obj file holding `pieces` as separate objects."""
+        h = hashlib.sha1(tag.encode())
+        for v, f in pieces:
+            h.update(np.ascontiguousarray(v, dtype=np.float64).tobytes())
+            h.update(np.ascontiguousarray(f, dtype=np.int64).tobytes())
+        path = self.dir / f"{tag}-{h.hexdigest()[:24]}.obj"
+        if not path.is_file():
+            _write_obj(path, pieces)
+        return path
+
+    def _key(self, link: Link) -> str:
+        h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{getattr(meshes, 'COLLADA_CONVENTION', '')}|"
+                         f"{getattr(meshes, 'SEGMENTS', '')}".encode())
+        for g in link.collision:
+            h.update(f"|{g.kind}|{g.size!r}|{g.scale!r}|".encode())
+            h.update(np.ascontiguousarray(g.origin, dtype=np.float64).tobytes())
+            if g.path is not None:
+                try:
+                    st = Path(g.path).stat()
+                except OSError:
+                    raise MeshError("collision mesh file not found", file=str(g.path)) from None
+                h.update(f"{Path(g.path).resolve()}|{st.st_mtime_ns}|{st.st_size}".encode())
+        return h.hexdigest()[:24]
+
+    def _compute(self, link: Link) -> list[Piece]:
+        out: list[Piece] = []
+        for g in link.collision:
+            mesh = geometry_mesh(g)
+            if not len(mesh.faces):
+                continue
+            if g.kind != "mesh" or self.decompose == "hull":
+                out.append(_hull(mesh))
+            elif self.decompose == "parts":
+                out.extend(_prune([_hull(m) for m in _parts(mesh)]))
+            else:
+                out.extend(_vhacd(mesh))
+        return out
+
+
+def _parts(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """Connected parts of a mesh after welding coincident vertices (as Kautham's FCL model does)."""
+    welded = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+    welded.merge_vertices(merge_tex=True, merge_norm=True)
+    parts = [m for m in welded.split(only_watertight=False) if len(m.faces)]
+    return parts or [mesh]
+
+
+def _hull(mesh: trimesh.Trimesh) -> Piece:
+    """The convex hull of a mesh; a flat or degenerate mesh keeps its own triangles."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            hull = mesh.convex_hull
+        if len(hull.faces) >= 4 and hull.volume > 0:
+            return np.asarray(hull.vertices, float), np.asarray(hull.faces, np.int64)
+    except Exception:       # qhull refuses flat input
+        pass
+    return np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64)
+
+
+def _prune(pieces: list[Piece], tol: float = 1e-9) -> list[Piece]:
+    """Drop pieces lying inside the hull of a bigger one: they cannot add a contact."""
+    def extent(p: Piece) -> float:
+        v = p[0]
+        return float(np.prod(np.ptp(v, axis=0) + 1e-12))
+    ordered = sorted(pieces, key=extent, reverse=True)
+    kept: list[tuple[Piece, np.ndarray | None]] = []
+    for piece in ordered:
+        v = piece[0]
+        if any(planes is not None and np.all(v @ planes[:, :3].T - planes[:, 3] <= tol)
+               for _, planes in kept):
+            continue
+        kept.append((piece, _planes(piece)))
+    return [p for p, _ in kept]
+
+
+def _planes(piece: Piece) -> np.ndarray | None:
+    """Outward face planes (n, d) with n·x ≤ d inside, of a closed convex piece; None if flat."""
+    v, f = piece
+    tri = v[f]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    norm = np.linalg.norm(n, axis=1)
+    ok = norm > 1e-15
+    if ok.sum() < 4:
+        return None
+    n = n[ok] / norm[ok, None]
+    d = np.einsum("ij,ij->i", n, tri[ok, 0])
+    centre = v.mean(axis=0)
+    if np.any(n @ centre - d > 1e-12):       # not a closed outward-oriented hull
+        return None
+    return np.hstack([n, d[:, None]])
+
+
+def _vhacd(mesh: trimesh.Trimesh) -> list[Piece]:
+    try:
+        parts = trimesh.decomposition.convex_decomposition(mesh)
+    except Exception as exc:        # vhacdx missing, or failing on a degenerate mesh
+        raise MeshError(f"convex decomposition (V-HACD) failed: {exc}") from None
+    if isinstance(parts, dict):
+        parts = [parts]
+    return [_hull(trimesh.Trimesh(**p)) for p in parts]
+
+
+def _write_obj(path: Path, pieces: list[Piece]) -> None:
+    lines, base = [], 1
+    for k, (v, f) in enumerate(pieces):
+        lines.append(f"o piece{k}")
+        lines.extend(f"v {x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, float).tolist())
+        lines.extend(f"f {a + base} {b + base} {c + base}" for a, b, c in np.asarray(f, int).tolist())
+        base += len(v)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    tmp.write_text("\n".join(lines) + "\n" if lines else "")
+    os.replace(tmp, path)
+
+
+def _read_obj(path: Path) -> list[Piece]:
+    pieces: list[Piece] = []
+    verts: list[list[float]] = []
+    faces: list[list[int]] = []
+    base = 1
+    for line in path.read_text().splitlines() + ["o end"]:
+        if line.startswith("o "):
+            if verts:
+                pieces.append((np.array(verts, float), np.array(faces, np.int64).reshape(-1, 3) - base))
+                base += len(verts)
+            verts, faces = [], []
+        elif line.startswith("v "):
+            verts.append([float(x) for x in line.split()[1:4]])
+        elif line.startswith("f "):
+            faces.append([int(x.split("/")[0]) for x in line.split()[1:4]])
+    return pieces

@@ -1,0 +1,629 @@
+"""Kautham's collision verdicts computed with pybullet, on one DIRECT client per world.
+
+Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md, "Collision checking"):
+
+* every obstacle link is a static (mass 0) body holding its geometry as one concave triangle mesh
+  with collision margin 0 (or `touch` if positive), so a body inside a closed obstacle mesh, touching no triangle, is not a
+  collision, as with Kautham's FCL mesh-mesh test;
+* every robot is one pybullet multibody built from kauthpy's own kinematics (Kautham link order and
+  joint origins, zero inertial offsets, so pybullet's link frames are the URDF link frames); each
+  link is a compound of convex pieces (`hulls.py`) with Bullet's fixed 1 mm margin (MARGIN), which
+  the contact test subtracts again; self-collision is on, and `setCollisionFilterPair` removes the
+  pairs Kautham skips (consecutive links), while pybullet already skips parent-child pairs;
+* one state costs `resetBasePositionAndOrientation` + `resetJointStatesMultiDof` per robot, one
+  `performCollisionDetection` and one `getContactPoints`. A contact counts when its distance plus
+  the margins is ≤ `touch` (default 0: touching is a collision, as in FCL). Bullet keeps contact
+  points from earlier states (persistent manifolds), so a reported point decides alone only when
+  it is more than TRUST past the limit; other reported pairs are re-tested by a fresh
+  `getClosestPoints`, and the last colliding pairs are re-tested first (HOT_PAIRS);
+* link pairs Kautham checks but no joint can move apart are decided once, at build time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from ..errors import ControlError, KauthpyError, ModelError, QueryError
+from ..model.problem import Problem
+from ..model.robot import RobotModel
+from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
+from .hulls import HullCache, link_trimesh
+from .world import CollisionReport, Contact
+from .bullet import quiet_pybullet
+
+MARGIN = 0.001      # Bullet's margin around convex pieces (pybullet cannot change it on multibody links)
+BREAKING = 1e-5     # contactBreakingThreshold: contacts reported, and AABB padding, beyond the margins
+TRUST = 1e-4        # a reported point this far past the contact limit is a collision without a re-check
+HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
+_STATIC_GROUP, _STATIC_MASK = 2, -1 ^ 2   # Bullet's filter of static bodies (StaticFilter)
+
+
+@dataclass
+class _Robot:
+    index: int
+    name: str
+    model: RobotModel
+    body: int
+    movable: list[int]              # Kautham indices of the links with a non-fixed joint
+    joints: list[int]               # their pybullet joint indices
+    home: np.ndarray
+    index_of: list[int]             # Kautham link k → pybullet link index (-1: the base)
+    link_of: dict[int, int]         # pybullet link index → Kautham link
+    se3: bool = False               # does the Conf row hold its base pose (set by _layout)
+    start: int = 0                  # first number of this robot in a Conf row
+    columns: list[int] = field(default_factory=list)   # positions of the movable joints in the row
+
+    def pyb(self, k: int) -> int:
+        """pybullet link index of Kautham link k."""
+        return self.index_of[k]
+
+
+@dataclass
+class _Obstacle:
+    name: str
+    model: RobotModel
+    collision: bool
+    pose: np.ndarray
+    joints: np.ndarray
+    bodies: list[int] = field(default_factory=list)   # one static body per link, -1 without geometry
+
+
+@dataclass
+class _Attached:
+    obstacle: str
+    robot: int
+    link: int
+    relative: np.ndarray            # link → obstacle transform, frozen when attached
+    body: int                       # the moving convex stand-in of the obstacle (-1: no collision)
+
+
+class PybulletWorld:
+    """Collision world of a loaded problem on its own pybullet DIRECT client (never a GUI).
+
+    touch: a pair collides when its distance is ≤ touch (metres); decompose: how robot links become
+    convex pieces ("parts", "hull" or "vhacd", see `HullCache`); cache_dir: where pieces are kept.
+    """
+
+    def __init__(self, problem: Problem, *, touch: float = 0.0, decompose: str = "parts",
+                 cache_dir: str | Path | None = None):
+        self._p = pybullet = quiet_pybullet()
+        self.problem = problem
+        self.touch = float(touch)
+        self.checks = 0
+        self.hot_pairs = HOT_PAIRS
+        self._hulls = HullCache(cache_dir, decompose)
+        self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
+        self._margin: dict[int, float] = {}
+        self._concave: set[int] = set()                   # static triangle-mesh bodies
+        self._obstacles: dict[str, _Obstacle] = {}
+        self._robots: list[_Robot] = []
+        self._attached: dict[str, _Attached] = {}
+        self._hot: list[tuple] = []                       # (a, b, link a, link b, limit), newest first
+        self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
+        self._cid = pybullet.connect(pybullet.DIRECT)
+        if self._cid < 0:
+            raise KauthpyError("pybullet could not start a DIRECT client")
+        try:
+            pybullet.setPhysicsEngineParameter(contactBreakingThreshold=max(BREAKING, self.touch + BREAKING),
+                                               physicsClientId=self._cid)
+            self._build_obstacles()
+            self._build_robots()
+            if problem.attached:
+                self.set_conf(problem.conf(problem.init))
+                for a in problem.attached:
+                    self.attach(a.obstacle, a.robot, a.link)
+        except pybullet.error as exc:
+            self.close()
+            raise ModelError(f"pybullet refused the collision model: {exc}", file=str(problem.file)) from None
+        except BaseException:
+            self.close()
+            raise
+
+    # ------------------------------------------------------------------ construction
+
+    def _build_obstacles(self) -> None:
+        p, cid = self._p, self._cid
+        states = self.problem.obstacle_states()
+        for body in self.problem.obstacles:
+            pose, joints = states[body.name]
+            ob = _Obstacle(body.name, body.model, body.collision, np.array(pose, float),
+                           np.array(joints, float))
+            self._obstacles[body.name] = ob
+            if not body.collision:
+                continue
+            frames = body.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+            for link, frame in zip(body.model.links, frames):
+                mesh = link_trimesh(link)
+                if mesh is None:
+                    ob.bodies.append(-1)
+                    continue
+                shape = self._concave_shape(mesh, f"{body.name}/{link.name}")
+                bid = p.createMultiBody(0, shape, basePosition=frame[:3, 3].tolist(),
+                                        baseOrientation=matrix_to_quat(frame[:3, :3]).tolist(),
+                                        physicsClientId=cid)
+                # triangles get no margin, or `touch` when a clearance is asked: Bullet only looks for
+                # contacts within the margins (the Minkowski sum is exactly "distance <= touch")
+                margin = max(0.0, self.touch)
+                p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
+                ob.bodies.append(bid)
+                self._owner[bid] = ("obstacle", (ob, link.index))
+                self._margin[bid] = margin
+                self._concave.add(bid)
+
+    def _concave_shape(self, mesh, what: str) -> int:
+        p = self._p
+        v, f = mesh.vertices, mesh.faces
+        if len(v) <= 100_000 and f.size <= 500_000:       # pybullet's upload limits
+            sid = p.createCollisionShape(p.GEOM_MESH, vertices=v.tolist(), indices=f.reshape(-1).tolist(),
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=self._cid)
+        else:
+            path = self._hulls.write_obj([(v, f)], tag="concave")
+            sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
+                                         physicsClientId=self._cid)
+        if sid < 0:
+            raise ModelError(f"pybullet refused the collision mesh of {what}")
+        return sid
+
+    def _convex_shape(self, link, what: str) -> int:
+        path = self._hulls.link_obj(link)
+        if path is None:
+            return -1
+        sid = self._p.createCollisionShape(self._p.GEOM_MESH, fileName=str(path), physicsClientId=self._cid)
+        if sid < 0:
+            raise ModelError(f"pybullet refused the convex pieces of {what}")
+        return sid
+
+    def _build_robots(self) -> None:
+        p, cid = self._p, self._cid
+        for i, body in enumerate(self.problem.robots):
+            model = body.model
+            links = model.links
+            shapes = [self._convex_shape(link, f"{body.name}/{link.name}") for link in links]
+            kinds, axes, pos, orn, parents = [], [], [], [], []
+            for link in links[1:]:
+                kinds.append(p.JOINT_FIXED if link.joint_type == "fixed" else
+                             p.JOINT_REVOLUTE if link.rotational else p.JOINT_PRISMATIC)
+                axes.append(link.axis.tolist())
+                pos.append(link.origin[:3, 3].tolist())
+                orn.append(matrix_to_quat(link.origin[:3, :3]).tolist())
+                parents.append(link.parent)     # pybullet: 0 is the base and k is link k-1, i.e. Kautham's k
+            n = len(links) - 1
+            home = np.array(body.home, float)
+            # base mass > 0: a static base would never be tested against the (static) obstacles
+            bid = p.createMultiBody(
+                baseMass=1.0, baseCollisionShapeIndex=shapes[0], basePosition=home[:3].tolist(),
+                baseOrientation=home[3:].tolist(), linkMasses=[1.0] * n,
+                linkCollisionShapeIndices=shapes[1:], linkVisualShapeIndices=[-1] * n,
+                linkPositions=pos, linkOrientations=orn, linkInertialFramePositions=[[0.0, 0.0, 0.0]] * n,
+                linkInertialFrameOrientations=[[0.0, 0.0, 0.0, 1.0]] * n, linkParentIndices=parents,
+                linkJointTypes=kinds, linkJointAxis=axes, flags=p.URDF_USE_SELF_COLLISION,
+                physicsClientId=cid)
+            if bid < 0:
+                raise ModelError(f"pybullet could not build robot '{body.name}'", file=str(model.file))
+            index_of = self._link_order(bid, n, body.name)
+            for b in range(1, len(links)):          # Kautham skips consecutive links, parent or not
+                if links[b].parent != b - 1:
+                    p.setCollisionFilterPair(bid, bid, index_of[b - 1], index_of[b], 0, physicsClientId=cid)
+            movable = [k for k in range(1, len(links)) if links[k].joint_type != "fixed"]
+            rob = _Robot(i, body.name, model, bid, movable, [index_of[k] for k in movable], home, index_of,
+                         {j: k for k, j in enumerate(index_of)})
+            self._robots.append(rob)
+            self._owner[bid] = ("robot", rob)
+            self._margin[bid] = MARGIN
+            self._settle_rigid_pairs(rob)
+        self._controls = None
+        self._now: list = []                         # the Conf row the robots are at
+        self._layout()
+
+    def _layout(self) -> None:
+        """Where each robot's numbers sit in a Conf row under the problem's current robot control set."""
+        controls = self.problem.robot_controls
+        states = ([(r.home.tolist(), [0.0] * r.model.dof) for r in self._robots] if self._controls is None
+                  else self._split(self._now))
+        start, now = 0, []
+        for rob, se3, (pose, joints) in zip(self._robots, controls.se3, states):
+            rob.se3, rob.start = bool(se3), start
+            offset = start + 7 * rob.se3
+            rob.columns = [offset + k - 1 for k in rob.movable]
+            start = offset + rob.model.dof
+            if not rob.se3:                          # Kautham leaves such a robot at its Home
+                pose = rob.home.tolist()
+                self._p.resetBasePositionAndOrientation(rob.body, pose[:3], pose[3:], physicsClientId=self._cid)
+            now += (list(pose) if rob.se3 else []) + list(joints)
+        self._row_size = start
+        self._now = now
+        self._plan = [(r.body, r.se3, r.start, r.joints, r.columns) for r in self._robots]
+        self._hot.clear()
+        self._controls = controls
+
+    def _split(self, values) -> list[tuple[list, list]]:
+        """(base pose, joint values) of every robot in a Conf row of the current layout."""
+        out = []
+        for rob in self._robots:
+            s = rob.start
+            pose = list(values[s:s + 7]) if rob.se3 else rob.home.tolist()
+            s += 7 * rob.se3
+            out.append((pose, list(values[s:s + rob.model.dof])))
+        return out
+
+    def _link_order(self, bid: int, n: int, name: str) -> list[int]:
+        """pybullet numbers multibody links depth-first; its link names keep the order they were given."""
+        index_of = [-1] + [0] * n
+        seen = set()
+        for j in range(n):
+            label = self._p.getJointInfo(bid, j, physicsClientId=self._cid)[12].decode()
+            k = int(label[4:]) if label.startswith("link") and label[4:].isdigit() else -1
+            if not 1 <= k <= n or k in seen:
+                raise ModelError(f"pybullet renamed the links of robot '{name}' ('{label}'); kauthpy "
+                                 "cannot map them back")
+            seen.add(k)
+            index_of[k] = j
+        return index_of
+
+    def _settle_rigid_pairs(self, rob: _Robot) -> None:
+        """Decide once the checked link pairs no joint can move apart (e.g. the fixed parts of a hand)."""
+        p, cid, links = self._p, self._cid, rob.model.links
+        limit = self.touch - 2 * MARGIN
+        for b in range(2, len(links)):
+            for a in range(b - 1):
+                if links[b].parent == a or not _rigid(links, a, b):
+                    continue
+                pts = p.getClosestPoints(rob.body, rob.body, limit, rob.pyb(a), rob.pyb(b), physicsClientId=cid)
+                hits = [pt[8] for pt in pts if pt[8] <= limit]
+                if hits:
+                    self._always.append(Contact("self", rob.name, links[a].name, rob.name, links[b].name,
+                                                min(hits) + 2 * MARGIN))
+                p.setCollisionFilterPair(rob.body, rob.body, rob.pyb(a), rob.pyb(b), 0, physicsClientId=cid)
+
+    # ------------------------------------------------------------------ lifetime
+
+    def close(self) -> None:
+        """Disconnect the pybullet client (idempotent)."""
+        cid = getattr(self, "_cid", -1)
+        if cid >= 0:
+            self._cid = -1
+            try:
+                self._p.disconnect(physicsClientId=cid)
+            except Exception:       # already disconnected, or the interpreter is shutting down
+                pass
+
+    def __enter__(self) -> "PybulletWorld":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self):
+        self.close()
+
+    # ------------------------------------------------------------------ state
+
+    def _values(self, row) -> list:
+        if self.problem.robot_controls is not self._controls:
+            self._layout()
+        values = row.tolist() if isinstance(row, np.ndarray) else list(row)
+        if len(values) != self._row_size:
+            raise ControlError(f"a Conf row of this problem has {self._row_size} numbers, found {len(values)}",
+                               file=str(self.problem.file))
+        try:
+            total = math.fsum(values)
+        except (TypeError, ValueError):
+            raise ControlError(f"a Conf row holds numbers only, found {values!r}") from None
+        if not math.isfinite(total):
+            raise ControlError(f"a Conf row must be finite, found {values!r}")
+        return values
+
+    def set_conf(self, row: Sequence[float]) -> None:
+        """Move the robots (and what they hold) to a Conf row without checking it."""
+        self._apply(self._values(row))
+
+    def _apply(self, values: list) -> None:
+        self._now = values
+        p, cid = self._p, self._cid
+        for body, se3, s, joints, columns in self._plan:
+            if se3:
+                p.resetBasePositionAndOrientation(body, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
+            if joints:
+                p.resetJointStatesMultiDof(body, joints, [[values[c]] for c in columns], physicsClientId=cid)
+        if self._attached:
+            self._move_attached(values)
+
+    def _link_frames(self, rob: _Robot, values) -> list[np.ndarray]:
+        s = rob.start
+        base = pose_to_matrix(np.asarray(values[s:s + 7], float) if rob.se3 else rob.home)
+        s += 7 * rob.se3
+        return rob.model.link_transforms(base, np.asarray(values[s:s + rob.model.dof], float))
+
+    def _move_attached(self, values) -> None:
+        frames: dict[int, list[np.ndarray]] = {}
+        for att in self._attached.values():
+            if att.robot not in frames:
+                frames[att.robot] = self._link_frames(self._robots[att.robot], values)
+            t = frames[att.robot][att.link] @ att.relative
+            q = matrix_to_quat(t[:3, :3])
+            self._obstacles[att.obstacle].pose = np.concatenate([t[:3, 3], q])
+            if att.body >= 0:
+                self._p.resetBasePositionAndOrientation(att.body, t[:3, 3].tolist(), q.tolist(),
+                                                        physicsClientId=self._cid)
+
+    def link_poses(self, robot: int = 0) -> list[np.ndarray]:
+        """World 4x4 frame of every link of a robot as pybullet holds it now."""
+        rob = self._robot(robot)
+        p, cid = self._p, self._cid
+        out = [_matrix(*p.getBasePositionAndOrientation(rob.body, physicsClientId=cid))]
+        n = rob.model.dof
+        if n:
+            states = p.getLinkStates(rob.body, rob.index_of[1:], computeForwardKinematics=True,
+                                     physicsClientId=cid)
+            out.extend(_matrix(st[4], st[5]) for st in states)
+        return out
+
+    def set_obstacle_pose(self, name: str, pose, joints=None) -> None:
+        """Place an obstacle (not an attached one) at a 7-number pose, optionally with joint values."""
+        ob = self._obstacle(name)
+        if name in self._attached:
+            raise QueryError(f"obstacle '{name}' is attached to a robot; detach it before moving it")
+        pose = np.asarray(pose, dtype=float).reshape(-1)
+        if pose.size != 7 or not np.all(np.isfinite(pose)) or not np.linalg.norm(pose[3:]) > 0:
+            raise QueryError(f"an obstacle pose is 7 finite numbers x y z qx qy qz qw with a non-zero "
+                             f"quaternion, found {pose.tolist()}")
+        if joints is not None:
+            joints = np.asarray(joints, dtype=float).reshape(-1)
+            if joints.size != ob.model.dof or not np.all(np.isfinite(joints)):
+                raise QueryError(f"obstacle '{name}' takes {ob.model.dof} finite joint values, found "
+                                 f"{joints.tolist()}")
+            ob.joints = joints
+        ob.pose = np.concatenate([pose[:3], pose[3:] / np.linalg.norm(pose[3:])])
+        self._place_obstacle(ob)
+
+    def obstacle_pose(self, name: str) -> np.ndarray:
+        """Current 7-number pose of an obstacle (an attached one follows its link)."""
+        return self._obstacle(name).pose.copy()
+
+    def _place_obstacle(self, ob: _Obstacle) -> None:
+        if not ob.bodies:
+            return
+        frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+        for bid, frame in zip(ob.bodies, frames):
+            if bid >= 0:
+                self._p.resetBasePositionAndOrientation(bid, frame[:3, 3].tolist(),
+                                                        matrix_to_quat(frame[:3, :3]).tolist(),
+                                                        physicsClientId=self._cid)
+
+    def _obstacle(self, name: str) -> _Obstacle:
+        ob = self._obstacles.get(name)
+        if ob is None:
+            raise QueryError(f"no obstacle called '{name}' (known: {', '.join(self._obstacles) or 'none'})")
+        return ob
+
+    def _robot(self, robot: int | str) -> _Robot:
+        if isinstance(robot, str):
+            found = [r for r in self._robots if r.name == robot]
+            if not found:
+                raise QueryError(f"no robot called '{robot}' (known: {', '.join(r.name for r in self._robots)})")
+            return found[0]
+        if not 0 <= robot < len(self._robots):
+            raise QueryError(f"robot index {robot} is out of range (the problem has {len(self._robots)} robots)")
+        return self._robots[robot]
+
+    # ------------------------------------------------------------------ attach / detach
+
+    def attach(self, obstacle: str, robot: int | str, link: int | str) -> None:
+        """Attach a one-link obstacle to a robot link at the current configuration (Kautham's rules).
+
+        The link→obstacle transform is frozen now; the obstacle then follows the link, is tested
+        against the robots as before and, as an attached object, against the other obstacles.
+        """
+        ob = self._obstacle(obstacle)
+        rob = self._robot(robot)
+        if isinstance(link, str):
+            index = rob.model.link_index(link)
+            if index < 0:
+                raise QueryError(f"robot '{rob.name}' has no link '{link}'")
+            link = index
+        if not 0 <= link < len(rob.model.links):
+            raise QueryError(f"robot '{rob.name}' has no link {link} (it has {len(rob.model.links)})")
+        if obstacle in self._attached:
+            raise QueryError(f"obstacle '{obstacle}' is already attached")
+        if len(ob.model.links) != 1:
+            raise QueryError(f"obstacle '{obstacle}' has {len(ob.model.links)} links; only a one-link "
+                             "obstacle can be attached")
+        if ob.collision and self._touches(rob, ob):
+            raise QueryError(f"obstacle '{obstacle}' touches robot '{rob.name}'; Kautham does not attach "
+                             "an obstacle in collision")
+        p, cid = self._p, self._cid
+        frame = self._link_frames(rob, self._now)[link]
+        relative = np.linalg.inv(frame) @ pose_to_matrix(ob.pose)
+        bid = -1
+        if ob.collision and ob.bodies and ob.bodies[0] >= 0:
+            p.setCollisionFilterGroupMask(ob.bodies[0], -1, 0, 0, physicsClientId=cid)
+            shape = self._convex_shape(ob.model.links[0], f"{obstacle}/{ob.model.links[0].name}")
+            bid = p.createMultiBody(1.0, shape, basePosition=ob.pose[:3].tolist(),
+                                    baseOrientation=ob.pose[3:].tolist(), physicsClientId=cid)
+            p.changeDynamics(bid, -1, collisionMargin=MARGIN, physicsClientId=cid)
+            # the holding link cannot move relative to the object, and was checked clear just now
+            p.setCollisionFilterPair(bid, rob.body, -1, rob.pyb(link), 0, physicsClientId=cid)
+            self._margin[bid] = MARGIN
+        att = _Attached(obstacle, rob.index, link, relative, bid)
+        if bid >= 0:
+            self._owner[bid] = ("attached", att)
+        self._attached[obstacle] = att
+        self._hot.clear()
+
+    def _touches(self, rob: _Robot, ob: _Obstacle) -> bool:
+        p, cid = self._p, self._cid
+        p.performCollisionDetection(physicsClientId=cid)
+        for bid in ob.bodies:
+            if bid < 0:
+                continue
+            for cp in p.getContactPoints(bodyA=rob.body, bodyB=bid, physicsClientId=cid):
+                if self._confirm(cp[1], cp[2], cp[3], cp[4], self._limit(cp[1], cp[2])) is not None:
+                    return True
+        return False
+
+    def detach(self, obstacle: str) -> None:
+        """Release an attached obstacle where it is now."""
+        ob = self._obstacle(obstacle)
+        att = self._attached.pop(obstacle, None)
+        if att is None:
+            raise QueryError(f"obstacle '{obstacle}' is not attached")
+        p, cid = self._p, self._cid
+        if att.body >= 0:
+            p.removeBody(att.body, physicsClientId=cid)
+            del self._owner[att.body]
+            del self._margin[att.body]
+        if ob.bodies and ob.bodies[0] >= 0:
+            self._place_obstacle(ob)
+            p.setCollisionFilterGroupMask(ob.bodies[0], -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
+        self._hot.clear()
+
+    @property
+    def attached(self) -> dict[str, tuple[int, int]]:
+        """Attached obstacle name → (robot index, link index)."""
+        return {k: (a.robot, a.link) for k, a in self._attached.items()}
+
+    # ------------------------------------------------------------------ checks
+
+    def _limit(self, a: int, b: int) -> float:
+        return self.touch - self._margin[a] - self._margin[b]
+
+    def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> float | None:
+        """Distance of a link pair by a fresh query (no persistent contact), or None if above limit."""
+        pts = self._p.getClosestPoints(a, b, limit, la, lb, physicsClientId=self._cid)
+        if not pts:
+            return None
+        d = min(pt[8] for pt in pts)
+        return d if d <= limit else None
+
+    def is_valid(self, row: Sequence[float]) -> bool:
+        """True when the Conf row is collision-free under Kautham's rules (the planners' hot path)."""
+        self.checks += 1
+        if self.problem.robot_controls is not self._controls:
+            self._layout()                         # the problem's control file was swapped
+        values = row.tolist() if isinstance(row, np.ndarray) else list(row)
+        try:
+            ok = len(values) == self._row_size and math.isfinite(sum(values))
+        except TypeError:
+            ok = False
+        if not ok:
+            values = self._values(values)          # raises a clear ControlError
+        self._apply(values)
+        if self._always:
+            return False
+        p, cid = self._p, self._cid
+        hot = self._hot
+        for i, (a, b, la, lb, limit) in enumerate(hot):
+            for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
+                if pt[8] <= limit:
+                    if i:
+                        hot.insert(0, hot.pop(i))
+                    return False
+        p.performCollisionDetection(physicsClientId=cid)
+        points = p.getContactPoints(physicsClientId=cid)
+        if not points:
+            return True
+        # A point deeper than TRUST past the limit is a collision: a stale point of Bullet's persistent
+        # manifolds moves with its bodies and is dropped after BREAKING of sliding. Shallower points get
+        # a fresh query. So does every pair with an obstacle (a triangle mesh), even when its points are
+        # clear: all its triangles share one 4-point manifold, which can lose the deepest point.
+        margin, touch, concave = self._margin, self.touch, self._concave
+        pairs: dict[tuple, float] = {}
+        for cp in points:
+            a, b = cp[1], cp[2]
+            limit = touch - margin[a] - margin[b]
+            excess = cp[8] - limit
+            if excess < -TRUST:
+                self._remember((a, b, cp[3], cp[4], limit))
+                return False
+            if excess < 0.0 or a in concave or b in concave:
+                key = (a, b, cp[3], cp[4], limit)
+                if excess < pairs.get(key, math.inf):
+                    pairs[key] = excess
+        for key in sorted(pairs, key=pairs.__getitem__):
+            a, b, la, lb, limit = key
+            for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
+                if pt[8] <= limit:
+                    self._remember(key)
+                    return False
+        return True
+
+    def _remember(self, key: tuple) -> None:
+        hot = self._hot
+        if key in hot:
+            hot.remove(key)
+        hot.insert(0, key)
+        del hot[self.hot_pairs:]
+
+    def is_valid_batch(self, rows) -> np.ndarray:
+        """(m,) bool verdicts of an (m, d) array of Conf rows."""
+        if self.problem.robot_controls is not self._controls:
+            self._layout()
+        rows = np.asarray(rows, dtype=float)
+        if rows.ndim != 2 or rows.shape[1] != self._row_size:
+            raise ControlError(f"expected an (m, {self._row_size}) array of Conf rows, found shape {rows.shape}")
+        return np.fromiter((self.is_valid(r) for r in rows.tolist()), dtype=bool, count=len(rows))
+
+    def check(self, row: Sequence[float]) -> CollisionReport:
+        """Verdict and every touching pair of bodies/links for a Conf row (slower than is_valid)."""
+        self.set_conf(row)
+        self._p.performCollisionDetection(physicsClientId=self._cid)
+        contacts = self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always
+        contacts.sort(key=lambda c: (c.kind, c.body, c.link, c.other, c.other_link))
+        return CollisionReport(not contacts, tuple(contacts))
+
+    def _contacts(self, points) -> list[Contact]:
+        seen: dict[tuple, float | None] = {}
+        for cp in points:
+            a, b, la, lb = cp[1], cp[2], cp[3], cp[4]
+            key = (a, b, la, lb) if (a, la) <= (b, lb) else (b, a, lb, la)
+            if key not in seen:
+                d = self._confirm(a, b, la, lb, self._limit(a, b))
+                seen[key] = None if d is None else d + self._margin[a] + self._margin[b]
+        return [self._describe(*key, d) for key, d in seen.items() if d is not None]
+
+    def _describe(self, a: int, b: int, la: int, lb: int, distance: float) -> Contact:
+        order = {"robot": 0, "attached": 1, "obstacle": 2}
+        ka, ra = self._owner[a]
+        kb, rb = self._owner[b]
+        if order[ka] > order[kb] or (ka == kb == "robot" and a != b and ra.index < rb.index):
+            a, la, ka, ra, b, lb, kb, rb = b, lb, kb, rb, a, la, ka, ra
+        if ka == "robot":
+            kind = "self" if a == b else "robot-robot" if kb == "robot" else "robot-obstacle"
+        else:
+            kind = "attached"
+        return Contact(kind, *self._name(ka, ra, la), *self._name(kb, rb, lb), distance)
+
+    def _name(self, kind: str, rec, link: int) -> tuple[str, str]:
+        if kind == "robot":
+            return rec.name, rec.model.links[rec.link_of[link]].name
+        if kind == "attached":
+            ob = self._obstacles[rec.obstacle]
+            return ob.name, ob.model.links[0].name
+        ob, index = rec
+        return ob.name, ob.model.links[index].name
+
+
+def _rigid(links, a: int, b: int) -> bool:
+    """True when no movable joint lies on the tree path between links a and b."""
+    def chain(k: int) -> list[int]:
+        out = []
+        while k >= 0:
+            out.append(k)
+            k = links[k].parent
+        return out
+    ca, cb = chain(a), chain(b)
+    common = next(k for k in ca if k in cb)
+    path = ca[:ca.index(common)] + cb[:cb.index(common)]
+    return not any(links[k].movable for k in path)
+
+
+def _matrix(pos, orn) -> np.ndarray:
+    return transform(np.asarray(pos, float), quat_to_matrix(np.asarray(orn, float)))
+
+
+__all__ = ["MARGIN", "PybulletWorld"]

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<Problem name="self-collision pairs">
+  <Robot robot="chain.urdf" scale="1.0">
+    <Home X="0" Y="0" Z="0" WX="0" WY="0" WZ="1" TH="0"/>
+  </Robot>
+  <Controls robot="chain.cntr"/>
+  <Planner>
+    <Parameters><Name>omplRRTConnect</Name></Parameters>
+    <Queries><Query><Init>0.5 0.0</Init><Goal>0.5 0.5</Goal></Query></Queries>
+  </Planner>
+</Problem>

@@ -1,0 +1,142 @@
+"""End-to-end tests of `kauthpy plan`, `kauthpy conf` and `kauthpy check` on real files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from kauthpy.cli.main import main
+from kauthpy.formats.taskfile_xml import read_taskfile
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "problems" / "bar_doorway.xml"
+SHARED = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
+needs_corpus = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared/kautham-demos is absent")
+
+
+def run(*args) -> subprocess.CompletedProcess:
+    """Run the real CLI in a fresh process (as a user would)."""
+    return subprocess.run([sys.executable, "-m", "kauthpy.cli.main", *map(str, args)],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+
+
+def test_plan_writes_a_task_file_and_refuses_to_overwrite(tmp_path):
+    out = tmp_path / "path.xml"
+    r = run("plan", EXAMPLE, "-o", out, "--seed", 3)
+    assert r.returncode == 0, r.stderr
+    assert "solved:           yes" in r.stdout and "collision checks:" in r.stdout
+    task = read_taskfile(out)
+    assert [s.kind for s in task.segments] == ["Transit"]
+    rows = task.segments[0].array()
+    assert rows.shape[1] == 7 and len(rows) >= 2
+    before = out.read_bytes()
+    again = run("plan", EXAMPLE, "-o", out, "--seed", 3)
+    assert again.returncode == 2 and "--force" in again.stderr
+    assert out.read_bytes() == before
+
+
+def test_same_seed_same_task_file(tmp_path):
+    a, b = tmp_path / "a.xml", tmp_path / "b.xml"
+    assert run("plan", EXAMPLE, "-o", a, "--seed", 11).returncode == 0
+    assert run("plan", EXAMPLE, "-o", b, "--seed", 11).returncode == 0
+    assert a.read_bytes() == b.read_bytes()
+
+
+def test_plan_json_and_overrides(capsys):
+    code = main(["plan", str(EXAMPLE), "--seed", "1", "--json", "--planner", "omplRRT",
+                 "--param", "Range=0.2", "--time", "10"])
+    assert code == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["planner"] == "omplRRT" and d["solved"] and d["validated"]
+    assert d["params"]["Range"] == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--planner", "omplNoSuch"], "omplNoSuch"),
+    (["--param", "Range=-1"], "Range"),
+    (["--param", "Rnage=0.1"], "Rnage"),
+    (["--param", "Range"], "KEY=VALUE"),
+    (["--time", "0"], "--time"),
+])
+def test_plan_bad_options_are_one_line_errors(args, words):
+    r = run("plan", EXAMPLE, *args)
+    assert r.returncode == 2
+    assert words in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_conf_prints_row_and_verdict(capsys):
+    assert main(["conf", str(EXAMPLE), "--controls", "0.2 0.5 0.25", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["collision_free"] is True and len(d["conf"]) == 7
+    assert d["conf"][0] == pytest.approx(0.8) and d["conf"][1] == pytest.approx(1.0)
+    # the bar across the doorway wall
+    assert main(["conf", str(EXAMPLE), "--controls", "0.5 0.5 0.25", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["collision_free"] is False
+    assert any(c["other"] == "two_rooms" for c in d["contacts"])
+
+
+def test_conf_controls_file(tmp_path, capsys):
+    f = tmp_path / "c.txt"
+    f.write_text("0.2 0.5 0.25\n# a comment\n0.5 0.5 0.25\n")
+    assert main(["conf", str(EXAMPLE), "--controls-file", str(f), "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [x["collision_free"] for x in d] == [True, False]
+    assert main(["conf", str(EXAMPLE), "--controls-file", str(f)]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == 2 and lines[0].endswith("collision-free") and "in collision" in lines[1]
+
+
+@pytest.mark.parametrize("vector, words", [
+    ("0.2 0.5", "expected 3 values"),
+    ("0.2 0.5 1.5", "outside [0, 1]"),
+    ("0.2 nan 0.5", "finite"),
+    ("0.2 abc 0.5", "abc"),
+])
+def test_conf_bad_vectors(vector, words):
+    r = run("conf", EXAMPLE, "--controls", vector)
+    assert r.returncode == 2 and words in r.stderr and "Traceback" not in r.stderr
+
+
+def test_check_ok_and_colliding_query(tmp_path):
+    r = run("check", EXAMPLE)
+    assert r.returncode == 0 and r.stdout.strip().endswith("ok")
+    bad = tmp_path / "bad.xml"
+    text = EXAMPLE.read_text().replace("<Goal>0.8 0.5 0.25</Goal>", "<Goal>0.5 0.5 0.25</Goal>")
+    bad.write_text(text)
+    # keep the relative model and control paths working from tmp_path
+    bad.write_text(text.replace('robot="models/', f'robot="{EXAMPLE.parent}/models/')
+                   .replace('obstacle="models/', f'obstacle="{EXAMPLE.parent}/models/')
+                   .replace('robot="../controls/', f'robot="{ROOT}/controls/'))
+    for cmd in ("check", "plan"):
+        r = run(cmd, bad, "-o", tmp_path / "never.xml") if cmd == "plan" else run(cmd, bad)
+        assert r.returncode == 2, (cmd, r.stdout, r.stderr)
+        assert "goal is in collision" in r.stderr and "two_rooms" in r.stderr
+    assert not (tmp_path / "never.xml").exists()
+
+
+def test_check_and_plan_same_message_on_bad_input(tmp_path):
+    bad = tmp_path / "broken.xml"
+    bad.write_text("<Problem><Robot robot='x.urdf'/>")
+    a, b = run("check", bad), run("plan", bad)
+    assert a.returncode == b.returncode == 2
+    assert a.stderr == b.stderr and "malformed XML" in a.stderr
+
+
+@needs_corpus
+def test_missing_upstream_files_are_named():
+    r = run("check", SHARED / "chess" / "OMPL_RRTconnect_chess_ur3_gripper_1_bare.xml")
+    assert r.returncode == 2 and "obstacles/chess/flat_support.urdf" in r.stderr
+    r = run("plan", SHARED / "MADAR" / "madar_chess.xml")
+    assert r.returncode == 2 and "robots/MADAR/madar_arm_right.urdf" in r.stderr
+
+
+@needs_corpus
+def test_unsupported_planner_is_refused_with_alternatives():
+    r = run("plan", SHARED / "Cube-sPassage_R2" / "OMPL_pRRT_bigcube-s-passage_R2.xml")
+    assert r.returncode == 2 and "omplpRRT" in r.stderr and "omplRRTConnect" in r.stderr
