@@ -1,0 +1,252 @@
+"""Collision checks per second: kauthpy's pybullet world against a naive per-joint pybullet loop.
+
+    python benchmarks/collision_rate.py [--states N] [--repeat R] [--no-docs] [--no-others]
+
+On UR5/ur5_table.xml (Kautham's corpus, ../shared): N random control vectors mapped through the
+problem's control set, the same rows for every variant, and N states along 50-state straight
+segments between random control vectors (what a planner's motion check asks). Variants:
+  * kauthpy: PybulletWorld.is_valid (the planners' hot path);
+  * kauthpy without the recently-colliding-pairs shortcut (hot_pairs = 0);
+  * naive: in the same pybullet world, resetJointState per joint, then getClosestPoints per
+    robot link and obstacle body and per checked self pair, stopping at the first hit.
+Every figure is the best of R tries (the machine is shared). Prints a Markdown table with the
+machine and the command, a profile of the hot path, and writes the section "## Collision
+checking" of docs/benchmarks.md (only that section).
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import math
+import os
+import pstats
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from kauthpy.collision.pybullet_world import PybulletWorld  # noqa: E402
+from kauthpy.model.problem import load_problem  # noqa: E402
+
+SHARED = ROOT.parent / "shared"
+DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
+MODELS = SHARED / "kautham-demos" / "demos" / "models"
+DOCS = ROOT / "docs" / "benchmarks.md"
+HEADING = "## Collision checking"
+MAIN = "UR5/ur5_table.xml"
+OTHERS = ("coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml",
+          "Tiago_warehouse/tiago_warehouse_counterABC_full.xml",
+          "TX90_R6_mobileBase/OMPL_RRT_Staubli_R6_mobileBase_two_columns.xml",
+          "chess/OMPL_RRTconnect_chess_ur3_gripper_2.xml")
+
+
+def machine() -> str:
+    """'model name, N CPUs' from lscpu (or os.cpu_count)."""
+    model, cpus = "unknown CPU", os.cpu_count()
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, timeout=10).stdout
+        for line in out.splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "Model name":
+                model = value.strip()
+            elif key.strip() == "CPU(s)":
+                cpus = value.strip()
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return f"{model}, {cpus} CPUs"
+
+
+def workloads(problem, n: int, seed: int = 1) -> dict[str, np.ndarray]:
+    """Random states, and states along straight segments between random control vectors."""
+    rng = np.random.default_rng(seed)
+    p = problem.robot_controls.size
+    random = np.array([problem.conf(c) for c in rng.random((n, p))])
+    edges = []
+    while len(edges) < n:
+        a, b = rng.random((2, p))
+        edges.extend(problem.conf(a + (b - a) * t) for t in np.linspace(0.0, 1.0, 50))
+    return {"random": random, "edges": np.array(edges[:n])}
+
+
+class NaiveChecker:
+    """The textbook loop: one resetJointState per joint, one getClosestPoints per pair, first hit wins."""
+
+    def __init__(self, world: PybulletWorld):
+        self.world = world
+        p, cid = world._p, world._cid
+        self.p, self.cid = p, cid
+        self.robots = []
+        obstacles = [b for b, (kind, _) in world._owner.items() if kind == "obstacle"]
+        for rob in world._robots:
+            links = rob.model.links
+            pairs = [(rob.pyb(a), rob.pyb(b)) for b in range(2, len(links)) for a in range(b - 1)
+                     if links[b].parent != a]
+            self.robots.append((rob, pairs))
+        self.obstacles = obstacles
+        self.limit_obstacle = world.touch - world._margin[world._robots[0].body]
+        self.limit_self = world.touch - 2 * world._margin[world._robots[0].body]
+
+    def is_valid(self, row) -> bool:
+        p, cid = self.p, self.cid
+        values = list(row)
+        for rob, pairs in self.robots:
+            s = rob.start
+            if rob.se3:
+                p.resetBasePositionAndOrientation(rob.body, values[s:s + 3], values[s + 3:s + 7],
+                                                  physicsClientId=cid)
+            for j, c in zip(rob.joints, rob.columns):
+                p.resetJointState(rob.body, j, values[c], physicsClientId=cid)
+        bodies = self.robots
+        for i, (rob, pairs) in enumerate(bodies):
+            for ob in self.obstacles:
+                for la in [-1] + rob.index_of[1:]:
+                    for pt in p.getClosestPoints(rob.body, ob, 0.0, la, -1, physicsClientId=cid):
+                        if pt[8] <= self.limit_obstacle:
+                            return False
+            for other, _ in bodies[:i]:
+                for pt in p.getClosestPoints(rob.body, other.body, 0.0, physicsClientId=cid):
+                    if pt[8] <= self.limit_self:
+                        return False
+            for la, lb in pairs:
+                for pt in p.getClosestPoints(rob.body, rob.body, 0.0, la, lb, physicsClientId=cid):
+                    if pt[8] <= self.limit_self:
+                        return False
+        return True
+
+
+def rate(check, rows: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
+    """Best checks/s over `repeat` passes, and the verdicts."""
+    values = rows.tolist()
+    best, verdicts = 0.0, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        verdicts = [check(r) for r in values]
+        best = max(best, len(values) / (time.perf_counter() - t0))
+    return best, np.array(verdicts, dtype=bool)
+
+
+def profile(world: PybulletWorld, rows: np.ndarray) -> list[tuple[str, float]]:
+    """Share of the hot path's time per function (pybullet calls by name, the rest as Python)."""
+    values = rows.tolist()
+    prof = cProfile.Profile()
+    prof.enable()
+    for r in values:
+        world.is_valid(r)
+    prof.disable()
+    stats = pstats.Stats(prof, stream=io.StringIO())
+    total = sum(v[2] for v in stats.stats.values())         # tottime
+    shares: dict[str, float] = {}
+    for (_, _, name), v in stats.stats.items():
+        label = f"pybullet.{name[len('<built-in method pybullet.'):-1]}" if "pybullet." in name else "Python"
+        if "pybullet." in name:
+            label = name.split("pybullet.")[1].rstrip(">")
+            label = f"`{label}`"
+        shares[label] = shares.get(label, 0.0) + v[2]
+    return sorted(((k, v / total) for k, v in shares.items()), key=lambda kv: -kv[1])
+
+
+def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) -> dict:
+    problem = load_problem(DEMOS / problem_name, models=(MODELS,))
+    loads = workloads(problem, n)
+    out = {"problem": problem_name, "free": {}, "rates": {}}
+    with PybulletWorld(problem, cache_dir=cache) as world:
+        cold = PybulletWorld(problem, cache_dir=cache)
+        cold.hot_pairs = 0
+        checkers = {"kauthpy": world.is_valid, "kauthpy, hot_pairs=0": cold.is_valid}
+        if naive:
+            checkers["naive per-joint loop"] = NaiveChecker(cold).is_valid
+        verdicts = {}
+        for load, rows in loads.items():
+            for name, check in checkers.items():
+                r, v = rate(check, rows, repeat)
+                out["rates"][(name, load)] = r
+                verdicts[(name, load)] = v
+            out["free"][load] = float(verdicts[("kauthpy", load)].mean())
+            for name in checkers:
+                if not np.array_equal(verdicts[(name, load)], verdicts[("kauthpy", load)]):
+                    d = int((verdicts[(name, load)] != verdicts[("kauthpy", load)]).sum())
+                    out.setdefault("mismatch", []).append(f"{name} / {load}: {d} verdicts differ")
+        out["profile"] = profile(world, loads["random"])
+        cold.close()
+    return out
+
+
+def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -> str:
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else math.nan
+    lines = [HEADING, "",
+             f"Measured by `{command}` on {machine()} (load average before the run {load:.2f}; the "
+             f"machine is shared: each figure is the best of {repeat} passes).", "",
+             f"State checks per second on `{main['problem']}`: {n} random control vectors mapped "
+             "through its control set (\"random\"), and "
+             f"{n} states along 50-state straight segments between random control vectors (\"edges\", "
+             "what a motion check asks). The same rows for every variant; all variants return the "
+             "same verdicts." if not main.get("mismatch") else
+             f"Verdicts differ: {'; '.join(main['mismatch'])}.", "",
+             "| checker | random [checks/s] | edges [checks/s] |", "|---|---|---|"]
+    names = sorted({k[0] for k in main["rates"]}, key=lambda s: (not s.startswith("kauthpy"), len(s)))
+    for name in names:
+        lines.append(f"| {name} | {main['rates'][(name, 'random')]:,.0f} | {main['rates'][(name, 'edges')]:,.0f} |")
+    lines += ["", f"Collision-free share: random {main['free']['random']:.0%}, edges {main['free']['edges']:.0%}.",
+              "", "Where the hot path's time goes (cProfile, random states, own time):", "",
+              "| function | share |", "|---|---|"]
+    lines += [f"| {k} | {v:.0%} |" for k, v in main["profile"][:6]]
+    lines += ["", "cProfile inflates the Python share; with the pybullet calls stubbed out the Python "
+              "around them costs about 5 µs a check. A deep penetration is what costs: Bullet runs EPA "
+              "for every penetrating convex–triangle and convex–convex pair, in `performCollisionDetection` "
+              "as in the fresh `getClosestPoints` that re-tests the last colliding link pairs first "
+              "(`hot_pairs`, 2 by default). A collision-free state is one `resetJointStatesMultiDof` "
+              "(~7 µs), one detection pass (~15 µs) and an empty contact list."]
+    if others:
+        lines += ["", "Other corpus problems (kauthpy; random / edges; share collision-free):", "",
+                  "| problem | random [checks/s] | edges [checks/s] | free (random) |", "|---|---|---|---|"]
+        for o in others:
+            lines.append(f"| `{o['problem']}` | {o['rates'][('kauthpy', 'random')]:,.0f} | "
+                         f"{o['rates'][('kauthpy', 'edges')]:,.0f} | {o['free']['random']:.0%} |")
+    lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def write_section(text: str) -> None:
+    """Replace (or append) only the collision section of docs/benchmarks.md."""
+    DOCS.parent.mkdir(parents=True, exist_ok=True)
+    old = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n\n"
+    pat = re.compile(rf"^{re.escape(HEADING)}\n.*?(?=^## |\Z)", re.S | re.M)
+    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
+    DOCS.write_text(new)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--states", type=int, default=3000, help="states per workload (default 3000)")
+    ap.add_argument("--repeat", type=int, default=5, help="passes per figure, the best is kept (default 5)")
+    ap.add_argument("--no-docs", action="store_true", help="do not update docs/benchmarks.md")
+    ap.add_argument("--no-others", action="store_true", help="only UR5, not the other corpus problems")
+    args = ap.parse_args(argv)
+    if not (DEMOS / MAIN).is_file():
+        print(f"the Kautham corpus is not at {SHARED}; nothing to measure", file=sys.stderr)
+        return 2
+    command = "python benchmarks/collision_rate.py" + "".join(
+        f" {a}" for a in (argv if argv is not None else sys.argv[1:]))
+    with tempfile.TemporaryDirectory() as tmp:
+        cache = Path(tmp)
+        main_row = measure(MAIN, args.states, args.repeat, True, cache)
+        others = [] if args.no_others else [
+            measure(p, min(args.states, 1000), max(1, args.repeat // 2), False, cache) for p in OTHERS]
+    text = section(main_row, others, command, args.states, args.repeat)
+    print(text)
+    if not args.no_docs:
+        write_section(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
