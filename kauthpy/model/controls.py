@@ -76,23 +76,107 @@ class ControlSet:
 
     def conf(self, c: np.ndarray) -> np.ndarray:
         """Kautham Conf row: per body 7 base numbers (if SE3-enabled) then all n joint values."""
-        parts = []
-        for (pose, joints), se3 in zip(self.body_states(c), self.se3):
-            if se3:
-                parts.append(pose)
-            parts.append(joints)
-        return np.concatenate(parts) if parts else np.zeros(0)
+        f = self._fast()
+        d = np.asarray(c, dtype=float) - 0.5
+        row = np.empty(f.size)
+        if f.joint_cols.size:
+            p = f.joint_offsets + f.joint_K @ d
+            np.minimum(np.maximum(p, 0.0, out=p), 1.0, out=p)
+            v = f.lower + p * f.span
+            np.minimum(np.maximum(v, f.lo, out=v), f.hi, out=v)
+            v *= f.movable_f
+            row[f.joint_cols] = v
+        for base in f.bases:
+            row[base.col:base.col + 7] = base.pose((base.offsets + base.K @ d).tolist())
+        return row
+
+    def _fast(self) -> "_ConfMap":
+        """The stacked affine maps used by `conf` (built once per control set)."""
+        f = self.__dict__.get("_fastmap")
+        if f is None:
+            f = self.__dict__["_fastmap"] = _ConfMap(self)
+        return f
 
     def index(self, name: str) -> int:
         """Column of the control called `name`, or -1."""
         return self.names.index(name) if name in self.names else -1
 
 
+class _ConfMap:
+    """All bodies' joint rows stacked into one matrix, and the SE3 bodies' base rows."""
+
+    def __init__(self, cs: ControlSet):
+        cols, Ks, offs, lower, upper, movable, bases = [], [], [], [], [], [], []
+        col = 0
+        for body, k, o, se3 in zip(cs.bodies, cs.K, cs.offsets, cs.se3):
+            if se3:
+                bases.append(_BaseMap(body, k[:6], o[:6], col))
+                col += 7
+            n = body.dof
+            cols.extend(range(col, col + n))
+            col += n
+            Ks.append(k[6:])
+            offs.append(o[6:])
+            lower.append(body.lower)
+            upper.append(body.upper)
+            movable.append(body.movable)
+        self.size = col
+        self.bases = bases
+        self.joint_cols = np.array(cols, dtype=np.intp)
+        p = len(cs.names)
+        self.joint_K = np.vstack(Ks) if Ks else np.zeros((0, p))
+        self.joint_offsets = np.concatenate(offs) if offs else np.zeros(0)
+        self.lower = np.concatenate(lower) if lower else np.zeros(0)
+        upper = np.concatenate(upper) if upper else np.zeros(0)
+        self.span = upper - self.lower
+        self.lo, self.hi = np.minimum(self.lower, upper), np.maximum(self.lower, upper)
+        self.movable = np.concatenate(movable) if movable else np.zeros(0, dtype=bool)
+        self.movable_f = self.movable.astype(float)
+
+
+class _BaseMap:
+    """One SE3-enabled body: its base rows of the control matrix and its Home frame, as floats."""
+
+    def __init__(self, body: Body, K: np.ndarray, offsets: np.ndarray, col: int):
+        self.K, self.offsets, self.col = K, offsets, col
+        rng = body.home_limits()
+        self.lo = rng[:, 0].tolist()
+        self.span = (rng[:, 1] - rng[:, 0]).tolist()
+        self.R = body.home_rotation().tolist()
+        self.pos = body.home[:3].tolist()
+        self.q = body.home[3:].tolist()
+
+    def pose(self, p6: list) -> list:
+        """World base pose (x y z qx qy qz qw) of normalized base parameters (as `base_pose`)."""
+        lx = p6[0] * self.span[0] + self.lo[0]
+        ly = p6[1] * self.span[1] + self.lo[1]
+        lz = p6[2] * self.span[2] + self.lo[2]
+        R, P = self.R, self.pos
+        x = P[0] + R[0][0] * lx + R[0][1] * ly + R[0][2] * lz
+        y = P[1] + R[1][0] * lx + R[1][1] * ly + R[1][2] * lz
+        z = P[2] + R[2][0] * lx + R[2][1] * ly + R[2][2] * lz
+        u1, u2, u3 = p6[3], p6[4], p6[5]
+        if u1 < 0.0 or u1 > 1.0:
+            return [x, y, z, math.nan, math.nan, math.nan, math.nan]
+        a, b = math.sqrt(u1), math.sqrt(1.0 - u1)
+        bx, by = math.sin(2 * math.pi * u2) * a, math.cos(2 * math.pi * u2) * a
+        bz, bw = math.sin(math.pi * u3) * b, math.cos(math.pi * u3) * b
+        ax, ay, az, aw = self.q
+        qx = aw * bx + ax * bw + ay * bz - az * by
+        qy = aw * by - ax * bz + ay * bw + az * bx
+        qz = aw * bz + ax * by - ay * bx + az * bw
+        qw = aw * bw - ax * bx - ay * by - az * bz
+        n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+        if n > 0:
+            qx, qy, qz, qw = qx / n, qy / n, qz / n, qw / n
+        return [x, y, z, qx, qy, qz, qw]
+
+
 def base_pose(body: Body, p6: np.ndarray) -> np.ndarray:
     """World base pose of normalized base parameters X Y Z X1 X2 X3 (Robot::deNormalizeSE3)."""
     rng = body.home_limits()
     local = p6[:3] * (rng[:, 1] - rng[:, 0]) + rng[:, 0]
-    u1, u2, u3 = p6[3], p6[4], p6[5]
+    u1, u2, u3 = float(p6[3]), float(p6[4]), float(p6[5])
     if u1 < 0.0 or u1 > 1.0:
         q_local = np.full(4, math.nan)
     else:

@@ -353,9 +353,9 @@ def edge_resolution(layout: Layout, *, mode: str = "default", range_value: float
                     range_rule: bool = False) -> EdgeResolution:
     """Longest valid segment per Kautham's rule ("kautham") or kauthpy's finer one ("default").
 
-    kautham: fraction 0.01 of the maximum extent; for the planners Kautham applies it to
-    (range_rule=True) and Range <= 4 x that length, fraction = Range/5/maxExtent.  As in OMPL the
-    fraction is handed to every leaf subspace, each checking at fraction x its own extent.
+    kautham: fraction 0.01 of the maximum extent, as Kautham's binary measurably validates (its
+    documented Range/5 rule is undone by a stale re-application; see kautham-baseline.md).  As in
+    OMPL the fraction is handed to every leaf subspace, each checking at fraction x its own extent.
     default: the same, with the Range/5 rule for every planner that has a Range, then each leaf's
     length capped by DEFAULT_CAPS.
     """
@@ -364,7 +364,9 @@ def edge_resolution(layout: Layout, *, mode: str = "default", range_value: float
     ext = layout.max_extent
     frac = KAUTHAM_FRACTION
     applied = False
-    use_rule = range_value is not None and range_value > 0 and (range_rule or mode == "default")
+    # "kautham" is what Kautham's binary validates with: 1 % of the extent (its Range/5 rule is
+    # undone by a stale re-application, kautham-baseline.md: 0.030 for the R2 cube, 0.31 rad UR5)
+    use_rule = range_value is not None and range_value > 0 and mode == "default"
     if use_rule and range_value <= (KAUTHAM_SEGMENT_COUNT - 1) * frac * ext:
         frac = range_value / KAUTHAM_SEGMENT_COUNT / ext
         applied = True
