@@ -154,8 +154,8 @@ def test_time_limit_and_anytime_planners():
 def test_resolution_modes_reach_the_result():
     p = point2d(WALL)
     k = solve(p, "omplRRT", {"Range": 0.05}, seed=1, resolution="kautham")
-    assert k.edge_resolution["mode"] == "kautham" and k.edge_resolution["range_rule"]
-    assert k.edge_resolution["length"] == pytest.approx(0.01)
+    assert k.edge_resolution["mode"] == "kautham" and not k.edge_resolution["range_rule"]
+    assert k.edge_resolution["length"] == pytest.approx(0.01 * Layout(p.robots).max_extent)
     d = solve(p, "omplRRT", {"Range": 0.05}, seed=1)
     lay = Layout(p.robots)
     ref = dict(edge_resolution(lay, mode="kautham", range_value=0.05, range_rule=True).leaf_lengths)

@@ -122,19 +122,21 @@ def test_single_subspace_is_planned_flat():
     assert osp.space.getMaximumExtent() == pytest.approx(math.sqrt(2 + 1e-6) + math.pi / 2)
 
 
-def test_kautham_range_rule():
+def test_kautham_and_default_resolution_rules():
     lay = Layout(point2d().robots)
     ext = lay.max_extent  # sqrt(1 + 1 + 1e-6) + pi/2 ~ 2.985
-    r = edge_resolution(lay, mode="kautham", range_value=0.05, range_rule=True)
-    assert r.range_rule and r.fraction == pytest.approx(0.05 / 5 / ext)
-    assert r.length == pytest.approx(0.01)
-    assert dict(r.leaf_lengths)["ssRobot0_SE3.R3"] == pytest.approx(0.01 / ext * math.sqrt(2 + 1e-6))
-    big = edge_resolution(lay, mode="kautham", range_value=0.2, range_rule=True)  # 0.2 > 4 * 0.0299
+    # "kautham": the 1 % of the extent Kautham's binary validates with, whatever the Range
+    for rule in (True, False):
+        r = edge_resolution(lay, mode="kautham", range_value=0.05, range_rule=rule)
+        assert not r.range_rule and r.fraction == 0.01 and r.length == pytest.approx(0.01 * ext)
+    # "default": Kautham's documented Range/5 rule for every planner with a Range, then the caps
+    d = edge_resolution(lay, mode="default", range_value=0.05)
+    assert d.range_rule and d.fraction == pytest.approx(0.05 / 5 / ext)
+    assert d.length == pytest.approx(0.01)
+    big = edge_resolution(lay, mode="default", range_value=0.2)  # 0.2 > 4 * 0.0299
     assert not big.range_rule and big.fraction == 0.01
-    no_rule = edge_resolution(lay, mode="kautham", range_value=0.05, range_rule=False)  # e.g. RRT*
-    assert no_rule.fraction == 0.01
-    plain = edge_resolution(lay, mode="kautham")
-    assert plain.length == pytest.approx(0.01 * ext)
+    for name, length in big.leaf_lengths:
+        assert length <= dict(edge_resolution(lay, mode="kautham").leaf_lengths)[name]
     with pytest.raises(PlannerError, match="resolution mode"):
         edge_resolution(lay, mode="coarse")
 

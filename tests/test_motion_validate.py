@@ -37,7 +37,7 @@ def test_resolution_object_dict_and_default():
     p = point2d(THIN)
     lay = Layout(p.robots)
     path = np.array([conf(p, 0.1, 0.5), conf(p, 0.9, 0.5)])
-    res = edge_resolution(lay, mode="kautham", range_value=0.05, range_rule=True)
+    res = edge_resolution(lay, mode="default", range_value=0.05)
     assert validate_path(p, path, res) == validate_path(p, path, res.to_dict()) != []
     thick = point2d([(0.49, 0.0, 0.51, 1.0)])
     assert validate_path(thick, path) != []  # kauthpy's default resolution: 1.4 cm steps here
