@@ -1,0 +1,231 @@
+"""The benchmark machinery with a deterministic fake run function: store, resume, crashes, errors.
+
+FakeRuns stands in for the planners ONLY in these tests of the machinery (database, resume,
+process handling); tests/test_bench_e2e.py runs the real planners on the real benchmark files.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import random
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from kauthpy.bench.runner import plan_benchmark, run_benchmark
+from kauthpy.bench.store import StoreError
+from kauthpy.errors import KauthpyError
+
+ROOT = Path(__file__).resolve().parents[1]
+DOORWAY = ROOT / "problems" / "bar_doorway.xml"
+DETERMINISTIC = ("run_index", "seed", "solved", "status", "approximate_solution", "correct_solution",
+                 "graph_states", "collision_checks", "solution_length", "simplified_solution_length")
+
+
+@dataclass(frozen=True)
+class FakeRuns:
+    """A run function whose every value derives from the run's seed (plus optional misbehaviour)."""
+
+    delay: float = 0.0
+    die_on: tuple = ()          # (config, run) pairs whose process dies
+    raise_on: tuple = ()        # (config, run) pairs that raise
+    alloc_mb: float = 0.0       # memory to hold during every run
+
+    def load(self):
+        return {"pid": os.getpid()}
+
+    def run(self, ctx, job):
+        if (job.config, job.run) in self.die_on:
+            os._exit(3)
+        if (job.config, job.run) in self.raise_on:
+            raise ValueError(f"fake failure in run {job.run}")
+        hold = bytearray(int(self.alloc_mb * 2**20)) if self.alloc_mb else None
+        if hold is not None:
+            for i in range(0, len(hold), 4096):
+                hold[i] = 1
+        rng = random.Random(job.seed)
+        if self.delay:
+            time.sleep(self.delay)
+        ok = rng.random() < 0.75
+        return {"approximate_solution": 0, "collision_checks": rng.randint(10, 10_000),
+                "correct_solution": int(ok), "graph_states": rng.randint(5, 500),
+                "simplification_time": 0.001 if ok else None,
+                "simplified_solution_length": rng.uniform(3.0, 4.0) if ok else None,
+                "solution_length": rng.uniform(4.0, 6.0) if ok else None, "solved": int(ok),
+                "status": 6 if ok else 4, "time": rng.uniform(0.01, 0.5) if ok else job.time_limit}
+
+
+def bench_file(tmp_path: Path, runs: int = 3, name: str = "bench.xml", ranges="0.05 0.1 0.2",
+               max_mem: float = 4096) -> Path:
+    p = tmp_path / name
+    p.write_text(f"""<?xml version="1.0"?>
+<Benchmark Name="doorway">
+  <Problem File="{DOORWAY}" PlannerAlias="RRTC">
+    <Sweep Parameter="Range" Values="{ranges}"/>
+  </Problem>
+  <Parameter Name="maxTime" Value="2"/>
+  <Parameter Name="maxMem" Value="{max_mem}"/>
+  <Parameter Name="runCount" Value="{runs}"/>
+  <Parameter Name="filename" Value="doorway.log"/>
+</Benchmark>
+""")
+    return p
+
+
+def runs_of(db: Path, columns=DETERMINISTIC) -> dict:
+    conn = sqlite3.connect(db)
+    cols = ", ".join(columns)
+    rows = conn.execute(f"SELECT p.name, {cols} FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid").fetchall()
+    conn.close()
+    return {(r[0], r[1]): r[1:] for r in rows}
+
+
+def digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_runs_are_stored_and_deterministic(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path))
+    out = run_benchmark(plan, tmp_path / "a", seed=11, runner=FakeRuns())
+    assert (out.kept, out.ran, out.total, out.interrupted) == (0, 9, 9, False)
+    assert out.database == tmp_path / "a" / "bench.db" and out.logs == [tmp_path / "a" / "doorway.log"]
+    first = runs_of(out.database)
+    assert len(first) == 9 and {k[1] for k in first} == {0, 1, 2}
+    again = run_benchmark(plan, tmp_path / "b", seed=11, runner=FakeRuns())
+    assert runs_of(again.database) == first
+    other = run_benchmark(plan, tmp_path / "c", seed=12, runner=FakeRuns())
+    assert runs_of(other.database) != first
+
+
+def test_rerun_resumes_and_more_runs_extend(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path, runs=2))
+    out = run_benchmark(plan, tmp_path / "o", seed=3, runner=FakeRuns())
+    before = runs_of(out.database)
+    again = run_benchmark(plan, tmp_path / "o", runner=FakeRuns())           # seed reused from the DB
+    assert (again.kept, again.ran, again.seed) == (6, 0, 3)
+    more = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=4)), tmp_path / "o", runner=FakeRuns())
+    assert (more.kept, more.ran) == (6, 6)
+    after = runs_of(more.database)
+    assert {k: v for k, v in after.items() if k in before} == before
+    fresh = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=4)), tmp_path / "f", seed=3, runner=FakeRuns())
+    assert runs_of(fresh.database) == after          # resuming gives what one uninterrupted run gives
+
+
+def test_refuses_another_benchmarks_folder_and_keeps_its_runs(tmp_path):
+    a = run_benchmark(plan_benchmark(bench_file(tmp_path)), tmp_path / "o", seed=1, runner=FakeRuns())
+    before = digest(a.database)
+    other = plan_benchmark(bench_file(tmp_path, name="other.xml", ranges="0.3 0.6"))
+    with pytest.raises(StoreError, match="holds the database of another benchmark") as info:
+        run_benchmark(other, tmp_path / "o", seed=1, runner=FakeRuns())
+    assert "bench.db" in str(info.value) and "9 runs" in str(info.value)
+    with pytest.raises(StoreError, match="--seed 1"):
+        run_benchmark(plan_benchmark(bench_file(tmp_path)), tmp_path / "o", seed=2, runner=FakeRuns())
+    assert digest(a.database) == before
+    junk = tmp_path / "junk"
+    junk.mkdir()
+    (junk / "notes.db").write_bytes(b"not a database at all")
+    with pytest.raises(StoreError, match="not a kauthpy benchmark database"):
+        run_benchmark(plan_benchmark(bench_file(tmp_path)), junk, seed=1, runner=FakeRuns())
+    assert (junk / "notes.db").read_bytes() == b"not a database at all"
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(StoreError, match="not a folder"):
+        run_benchmark(plan_benchmark(bench_file(tmp_path)), tmp_path / "file", runner=FakeRuns())
+
+
+def test_a_dead_run_process_is_a_crash_run(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path, runs=2))
+    out = run_benchmark(plan, tmp_path / "o", seed=5, runner=FakeRuns(die_on=((1, 0),)))
+    runs = runs_of(out.database, ("run_index", "status", "solved", "time"))
+    assert runs[("geometric_RRTC[Range=0.1]", 0)][1:3] == (7, 0)              # OMPL's "Crash"
+    assert sum(1 for v in runs.values() if v[1] == 7) == 1
+    assert any("process died" in n for n in out.notes)
+
+
+def test_memory_limit_kills_the_run(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path, runs=1, ranges="0.1", max_mem=200))
+    out = run_benchmark(plan, tmp_path / "o", seed=5, runner=FakeRuns(alloc_mb=400, delay=2.0))
+    (run,) = runs_of(out.database, ("run_index", "status", "memory")).values()
+    assert run[1] == 7 and run[2] > 150
+    assert any("maxMem 200 MB" in n for n in out.notes)
+
+
+def test_an_exception_in_a_run_stops_cleanly_and_keeps_finished_runs(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path, runs=2))
+    with pytest.raises(KauthpyError, match="internal error in a benchmark run: ValueError: fake failure"):
+        run_benchmark(plan, tmp_path / "o", seed=5, runner=FakeRuns(raise_on=((1, 1),)))
+    assert len(runs_of(tmp_path / "o" / "bench.db")) == 3
+    again = run_benchmark(plan, tmp_path / "o", runner=FakeRuns())
+    assert (again.kept, again.ran) == (3, 3)
+
+
+def test_a_load_error_is_one_clear_error(tmp_path):
+    bad = tmp_path / "collide.xml"
+    bad.write_text(DOORWAY.read_text().replace("<Init>0.2 0.5 0.25</Init>", "<Init>0.5 0.9 0.25</Init>")
+                   .replace("models/", str(DOORWAY.parent) + "/models/")
+                   .replace("../controls/", str(DOORWAY.parent.parent) + "/controls/"))
+    p = tmp_path / "b.xml"
+    p.write_text(f'<Benchmark><Problem File="{bad}" PlannerAlias="A"/></Benchmark>')
+    with pytest.raises(KauthpyError, match="in collision"):
+        run_benchmark(plan_benchmark(p), tmp_path / "o", seed=1)
+    assert not (tmp_path / "o" / "b.db").exists()
+
+
+_DRIVER = """
+import json, sys
+sys.path.insert(0, {tests!r})
+from test_bench_runner import FakeRuns
+from kauthpy.bench.runner import plan_benchmark, run_benchmark
+out = run_benchmark(plan_benchmark({bench!r}), {out!r}, seed=9, runner=FakeRuns(delay=0.25))
+print(json.dumps({{"interrupted": out.interrupted, "ran": out.ran}}))
+sys.exit(130 if out.interrupted else 0)
+"""
+
+
+def test_sigint_keeps_finished_runs_and_rerun_resumes(tmp_path):
+    bench = bench_file(tmp_path, runs=6)
+    out = tmp_path / "o"
+    code = _DRIVER.format(tests=str(Path(__file__).parent), bench=str(bench), out=str(out))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT)] + sys.path))
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=env)
+    db = out / "bench.db"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if db.exists() and len(runs_of(db)) >= 3:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    stdout, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    report = json.loads(stdout.strip().splitlines()[-1])
+    kept = runs_of(db)
+    assert report["interrupted"] and report["ran"] == len(kept) and 3 <= len(kept) < 18
+    assert (out / "doorway.log").exists()                  # the log of what was finished
+    again = run_benchmark(plan_benchmark(bench), out, runner=FakeRuns())
+    assert (again.kept, again.ran, again.seed) == (len(kept), 18 - len(kept), 9)
+    full = runs_of(db)
+    assert {k: full[k] for k in kept} == kept
+    reference = run_benchmark(plan_benchmark(bench), tmp_path / "ref", seed=9, runner=FakeRuns())
+    assert runs_of(reference.database) == full
+
+
+def test_a_folder_in_use_is_refused(tmp_path):
+    import fcntl
+
+    from kauthpy.bench.runner import LOCK_NAME
+
+    out = tmp_path / "o"
+    out.mkdir()
+    with open(out / LOCK_NAME, "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)                     # another benchmark is running here
+        with pytest.raises(StoreError, match="in use by another running kauthpy benchmark"):
+            run_benchmark(plan_benchmark(bench_file(tmp_path)), out, seed=1, runner=FakeRuns())
+    assert not (out / "bench.db").exists()
+    assert run_benchmark(plan_benchmark(bench_file(tmp_path)), out, seed=1, runner=FakeRuns()).ran == 9
