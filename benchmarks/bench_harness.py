@@ -31,6 +31,7 @@ SHARED = ROOT.parent / "shared"
 SPASSAGE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Cube-sPassage_R2"
 DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Benchmark harness"
+DISTURBED = " (†)"
 
 
 def doorway_file(folder: Path, runs: int) -> Path:
@@ -119,7 +120,12 @@ def section(rows: list[dict], command: str, load: tuple[float, float, float]) ->
         lines.append(f"| {r['name']} | {r['runs']} | {r[1]['wall']:.2f} | {r[1]['call']:.2f} | "
                      f"{100 * r['overhead_call']:+.1f}% | {100 * r['overhead_planner']:+.1f}% | "
                      f"{r['one_time']:.2f} | {r[1]['per_min']:.1f} | {r[2]['per_min']:.1f} | "
-                     f"{r['speedup']:.2f}x | {100 * r[1]['others']:.0f}% / {100 * r[2]['others']:.0f}% |")
+                     f"{r['speedup']:.2f}x{DISTURBED if max(r[1]['others'], r[2]['others']) > 0.15 else ''} | "
+                     f"{100 * r[1]['others']:.0f}% / {100 * r[2]['others']:.0f}% |")
+    if any(max(r[1]["others"], r[2]["others"]) > 0.15 for r in rows):
+        lines += ["", f"{DISTURBED.strip()} other processes took more than 15% of the machine during that "
+                  "measurement, so its speed-up is a floor, not the harness's figure (rerun with "
+                  "`--quiet-wait 600` on a quieter machine)."]
     lines.append("")
     return "\n".join(lines) + "\n"
 

@@ -1,4 +1,10 @@
-"""`kauthpy check`: load a file with everything it names and collect what is wrong."""
+"""`kauthpy check`: load a file with everything it names and collect what is wrong.
+
+A Kautham problem (<Problem>) is loaded with its models, control files, planner and query; a
+tampconfig (<Config>) is checked with every file it names: the PDDL domain and problem, the Kautham
+problem (as above), the control files and the length and range of every control vector, and the
+action plugins (one per PDDL action, each entry checked by its plugin). `check_file` picks by root tag.
+"""
 
 from __future__ import annotations
 
@@ -78,3 +84,90 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
                     f"the query {what} is in collision: {describe_collision(world, conf)}",
                     file=str(problem.file), line=problem.spec.query.line, element="Query"))
     return report
+
+
+def root_tag(path: str | Path) -> str:
+    """The root element's tag of an XML file (FormatError/MissingFileError when it does not parse)."""
+    from .formats.xmlio import parse_xml, tag
+
+    return tag(parse_xml(path, "file to check"))
+
+
+def check_file(path: str | Path, models: tuple = (), actions_dirs: tuple = ()) -> CheckReport:
+    """check_problem or check_tampconfig_file, by the file's root tag."""
+    if root_tag(path) == "Config":
+        return check_tampconfig_file(path, models, actions_dirs)
+    return check_problem(path, models)
+
+
+def _issue_error(issue) -> KauthpyError:
+    return KauthpyError(issue.message, file=issue.file, line=issue.line, element=issue.element)
+
+
+def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tuple = ()) -> CheckReport:
+    """Check a tampconfig and every file it names (see the module docstring)."""
+    from .formats.tampconfig_xml import check_tampconfig, parse_tampconfig
+    from .tamp.actions import action_search_path, check_actions, load_actions
+    from .task import pddl
+
+    report = CheckReport(str(path))
+    cfg = parse_tampconfig(path)               # a malformed tampconfig is final: it propagates
+    for issue in check_tampconfig(cfg):
+        (report.errors.append(_issue_error(issue)) if issue.level == "error"
+         else report.warnings.append(str(issue)))
+    f = cfg.files
+    report.summary.append(f"tampconfig: {len(cfg.entries)} action entries, {len(cfg.objects)} objects, "
+                          f"{len(cfg.robots)} robot(s) in <Initial>")
+    domain = problem = None
+    if f.pddl_domain.path is not None and f.pddl_domain.path.is_file():
+        try:
+            domain = pddl.load_domain(f.pddl_domain.path)
+            report.summary.append(f"PDDL domain {f.pddl_domain.path.name}: {len(domain.actions)} actions "
+                                  f"({', '.join(a.name for a in domain.actions)})")
+        except KauthpyError as e:
+            report.errors.append(e)
+    if domain is not None and f.pddl_problem.path is not None and f.pddl_problem.path.is_file():
+        try:
+            problem = pddl.load_problem(f.pddl_problem.path, domain)
+            report.summary.append(f"PDDL problem {f.pddl_problem.path.name}: {len(problem.objects)} objects")
+        except KauthpyError as e:
+            report.errors.append(e)
+    arities = None if domain is None else {a.name: len(a.parameters) for a in domain.actions}
+    try:
+        registry = load_actions(action_search_path(path, actions_dirs), arities=arities)
+    except KauthpyError as e:
+        report.errors.append(e)
+        registry = None
+    if registry is not None:
+        served = [p for p in registry.plugins if arities is None or p.key in
+                  {k.replace("_", "").replace("-", "").casefold() for k in arities}]
+        report.summary.append("plugins: " + (", ".join(f"{p.name} ({p.file.name}, {p.origin})" for p in served)
+                                             or "none"))
+        for issue in check_actions(registry, cfg, arities):
+            (report.errors.append(_issue_error(issue)) if issue.level == "error"
+             else report.warnings.append(str(issue)))
+    if f.kautham.path is not None and f.kautham.path.is_file():
+        try:
+            sub = check_problem(f.kautham.path, models)
+        except KauthpyError as e:
+            report.errors.append(e)
+        else:
+            report.summary.extend(f"{f.kautham.path.name}: {line}" for line in sub.summary)
+            report.warnings.extend(sub.warnings)
+            report.errors.extend(sub.errors)
+            _initial_objects(cfg, f.kautham.path, models, report)
+    return report
+
+
+def _initial_objects(cfg, kautham: Path, models: tuple, report: CheckReport) -> None:
+    """Every <Initial><Object kthname> must be an obstacle of the Kautham problem."""
+    from .model.problem import load_problem
+
+    problem = load_problem(kautham, models)
+    names = {b.name for b in problem.obstacles}
+    for o in cfg.objects:
+        if o.kthname not in names:
+            report.errors.append(KauthpyError(
+                f"<Object name={o.name!r} kthname={o.kthname!r}>: {kautham.name} has no obstacle called "
+                f"{o.kthname!r} (obstacles: {', '.join(sorted(names))})", file=str(cfg.file), line=o.line,
+                element="Object"))

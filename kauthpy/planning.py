@@ -71,9 +71,14 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
         if not world.is_valid(conf):
             raise QueryError(f"the query {what} is in collision: {describe_collision(world, conf)}",
                              file=str(problem.file), line=problem.spec.query.line, element="Query")
+    prepare = getattr(world, "prepare_batch", None)
+    if prepare is not None:
+        prepare()              # build the batch client now, not inside the first timed solve
     return MotionProblem(robots=robot_layouts(problem), num_controls=rc.size,
                          controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
-                         is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds)
+                         is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds,
+                         first_invalid=getattr(world, "first_invalid", None),
+                         controls_to_conf_batch=rc.conf_batch, controls_within_bounds_batch=rc.within_bounds_batch)
 
 
 def planner_params(problem: Problem) -> dict[str, str]:

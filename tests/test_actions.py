@@ -94,14 +94,13 @@ def context(step, *, world=None, motion=None, config=None, param_names=None):
 # --------------------------------------------------------------------------- discovery
 
 def test_builtins_ship_inside_the_package():
-    assert builtin_dir() == Path(kauthpy.__file__).resolve().parent / "actions"
+    assert builtin_dir() == ROOT / "actions"          # installed as the package kauthpy.builtin_actions
     reg = load_actions([])
     move = reg.get("MOVE")
     assert move.origin == "built-in" and move.file.name == "MOVE.py"
     assert move.module.startswith("kauthpy_actions.")
     assert reg.errors == ()
-    from setuptools import find_packages
-    assert "kauthpy.actions" in find_packages(str(ROOT), include=["kauthpy*"])
+    assert '"kauthpy.builtin_actions" = "actions"' in (ROOT / "pyproject.toml").read_text()
 
 
 def test_plugin_beside_the_tampconfig_needs_no_registration(tmp_path):
@@ -112,7 +111,7 @@ def test_plugin_beside_the_tampconfig_needs_no_registration(tmp_path):
     reg = load_actions(dirs)
     assert reg.get("wipe_table").origin == "beside the tampconfig"
     assert tag_of(reg, "wipe_table") == "beside"
-    assert reg.names() == ["WIPE_TABLE", "move"]
+    assert reg.names()[0] == "WIPE_TABLE" and "move" in reg.names()
     assert action_search_path(tmp_path / "elsewhere" / "t.xml") == []
 
 
@@ -133,7 +132,7 @@ def test_names_ignore_case_and_underscores(tmp_path):
     plugin(tmp_path, "APPROACHSECTION.py", "a")
     plugin(tmp_path, "retract_arm.py", "r")
     plugin(tmp_path, "whatever.py", "p", extra=', name="Prepare-Drink"')
-    reg = load_actions([tmp_path])
+    reg = load_actions([tmp_path], builtins=False)
     for name in ("approach_section", "Approach_Section", "APPROACHSECTION", "approach-section"):
         assert reg.get(name).file.name == "APPROACHSECTION.py"
     assert reg.get("RETRACTARM").file.name == "retract_arm.py"
@@ -312,8 +311,9 @@ def test_check_actions_reports_missing_plugins_and_arity(tmp_path):
     reg = load_actions([])
     issues = check_actions(reg, cfg, domain={"move": 3, "pick": 3, "place": 4, "prepare_drink": 3})
     msgs = [str(i) for i in issues if i.level == "error"]
-    assert any("no action plugin for 'pick'" in m for m in msgs)
-    assert any("no action plugin for 'place'" in m for m in msgs)
+    bare = [str(i) for i in check_actions(load_actions([], builtins=False), cfg, domain={"pick": 3, "place": 4})]
+    assert any("no action plugin for 'pick'" in m for m in bare)
+    assert any("no action plugin for 'place'" in m for m in bare)
     assert any('<Pick robot="MADAR" hand="LEFT-HAND" object="GLASS1" section="SHELF_1"> has 4 attributes '
                "but the PDDL action pick takes 3" in m for m in msgs)
     assert not any("no action plugin for 'move'" in m for m in msgs)
@@ -428,7 +428,7 @@ def test_docs_wipe_table_example_works_as_written(tmp_path):
     issues = check_actions(reg, cfg, domain)
     missing = sorted(re.search(r"no action plugin for '(\w+)'", i.message).group(1)
                      for i in issues if i.level == "error")
-    assert missing == ["pick", "place", "prepare_drink"], [str(i) for i in issues]     # not wipe_table
+    assert missing == [], [str(i) for i in issues]     # wipe_table from actions/, the rest built in
     motion = FakeMotion()
     ctx = context(("wipe_table", "MADAR", "TABLE1"), motion=motion, config=cfg, param_names=("r", "t"))
     (r,) = list(run_plugin(reg.get("wipe_table"), ctx))
@@ -459,8 +459,11 @@ def test_builtins_work_when_installed_outside_the_repository(tmp_path):
         dst.mkdir(parents=True)
         for f in src.glob("*.py"):
             (dst / f.name).write_bytes(f.read_bytes())
+    (site / "kauthpy" / "builtin_actions").mkdir()          # pyproject maps actions/ to kauthpy.builtin_actions
+    for f in (ROOT / "actions").glob("*.py"):
+        (site / "kauthpy" / "builtin_actions" / f.name).write_bytes(f.read_bytes())
     code = ("import kauthpy.tamp.actions as a; r = a.load_actions([]); p = r.get('move'); "
             "print(p.file, p.origin)")
     out = subprocess.run([sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(site)!r}); {code}"],
                          capture_output=True, text=True, cwd=tmp_path, check=True)
-    assert out.stdout.split() == [str(site / "kauthpy" / "actions" / "MOVE.py"), "built-in"]
+    assert out.stdout.split() == [str(site / "kauthpy" / "builtin_actions" / "MOVE.py"), "built-in"]

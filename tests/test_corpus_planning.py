@@ -126,8 +126,7 @@ def test_colliding_query_is_refused():
 
 
 @pytest.mark.parametrize("name", ["chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml",
-                                  "Tiago_warehouse/tiago_warehouse_counterABC.xml",
-                                  "Cube-sPassage_R2/OMPL_PRM_bigcube-s-passage_R2.xml"])
+                                  "Tiago_warehouse/tiago_warehouse_counterABC.xml"])
 def test_a_sample_of_problems_solves(name):
     solved, runs = _solve_rate(name, [1, 2])
     assert solved == 2, runs

@@ -16,7 +16,11 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
   points from earlier states (persistent manifolds), so a reported point decides alone only when
   it is more than TRUST past the limit; other reported pairs are re-tested by a fresh
   `getClosestPoints`, and the last colliding pairs are re-tested first (HOT_PAIRS);
-* link pairs Kautham checks but no joint can move apart are decided once, at build time.
+* link pairs Kautham checks but no joint can move apart are decided once, at build time;
+* `is_valid_batch` / `first_invalid` (the motion checker's edge test) decide `batch_slots` states
+  per detection pass on a second DIRECT client that holds the obstacles and that many copies of
+  every robot, each copy in a collision group of its own slot (`_BatchWorld`), with is_valid's rule
+  for every state: the same verdicts, fewer pybullet calls per state for light robots.
 """
 
 from __future__ import annotations
@@ -40,6 +44,9 @@ MARGIN = 0.001      # Bullet's margin around convex pieces (pybullet cannot chan
 BREAKING = 1e-5     # contactBreakingThreshold: contacts reported, and AABB padding, beyond the margins
 TRUST = 1e-4        # a reported point this far past the contact limit is a collision without a re-check
 HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
+BATCH_SLOTS = 4     # states one detection pass of is_valid_batch decides (copies of every robot)
+BATCH_MAX_LINKS = 12  # batch passes only pay off for light robots (see PybulletWorld.batch_slots)
+_PARK = 1.0e4       # where unused copies wait, far from everything and from each other
 _STATIC_GROUP, _STATIC_MASK = 2, -1 ^ 2   # Bullet's filter of static bodies (StaticFilter)
 
 
@@ -57,6 +64,7 @@ class _Robot:
     se3: bool = False               # does the Conf row hold its base pose (set by _layout)
     start: int = 0                  # first number of this robot in a Conf row
     columns: list[int] = field(default_factory=list)   # positions of the movable joints in the row
+    rigid: list[tuple[int, int]] = field(default_factory=list)   # pybullet link pairs decided at build
 
     def pyb(self, k: int) -> int:
         """pybullet link index of Kautham link k."""
@@ -105,6 +113,15 @@ class PybulletWorld:
         self._attached: dict[str, _Attached] = {}
         self._hot: list[tuple] = []                       # (a, b, link a, link b, limit), newest first
         self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
+        self._batch: _BatchWorld | None = None            # the second client of is_valid_batch
+        # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
+        # over 4 copies decides an edge's interior states 20-50 % faster than 4 single checks for
+        # the cube, the Ele_hole piece, the UR5 and the TX90 mobile base (pybullet's per-call cost
+        # and one broad phase shared), but is slower for the two 21-link UR3 + gripper robots of the
+        # chess problems, where the per-state work (forward kinematics, narrow phase) dominates and
+        # cycling through copies runs colder.  1 = row by row with is_valid.
+        links = sum(len(b.model.links) for b in problem.robots)
+        self.batch_slots = BATCH_SLOTS if links <= BATCH_MAX_LINKS else 1
         self._cid = pybullet.connect(pybullet.DIRECT)
         if self._cid < 0:
             raise KauthpyError("pybullet could not start a DIRECT client")
@@ -155,63 +172,39 @@ class PybulletWorld:
                 self._margin[bid] = margin
                 self._concave.add(bid)
 
-    def _concave_shape(self, mesh, what: str) -> int:
+    def _concave_shape(self, mesh, what: str, cid: int | None = None) -> int:
         p = self._p
+        cid = self._cid if cid is None else cid
         v, f = mesh.vertices, mesh.faces
         if len(v) <= 100_000 and f.size <= 500_000:       # pybullet's upload limits
             sid = p.createCollisionShape(p.GEOM_MESH, vertices=v.tolist(), indices=f.reshape(-1).tolist(),
-                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=self._cid)
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=cid)
         else:
             path = self._hulls.write_obj([(v, f)], tag="concave")
             sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
-                                         physicsClientId=self._cid)
+                                         physicsClientId=cid)
         if sid < 0:
             raise ModelError(f"pybullet refused the collision mesh of {what}")
         return sid
 
-    def _convex_shape(self, link, what: str) -> int:
+    def _convex_shape(self, link, what: str, cid: int | None = None) -> int:
         path = self._hulls.link_obj(link)
         if path is None:
             return -1
-        sid = self._p.createCollisionShape(self._p.GEOM_MESH, fileName=str(path), physicsClientId=self._cid)
+        cid = self._cid if cid is None else cid
+        sid = self._p.createCollisionShape(self._p.GEOM_MESH, fileName=str(path), physicsClientId=cid)
         if sid < 0:
             raise ModelError(f"pybullet refused the convex pieces of {what}")
         return sid
 
     def _build_robots(self) -> None:
-        p, cid = self._p, self._cid
         for i, body in enumerate(self.problem.robots):
+            bid, index_of = self._robot_body(body, self._cid)
             model = body.model
             links = model.links
-            shapes = [self._convex_shape(link, f"{body.name}/{link.name}") for link in links]
-            kinds, axes, pos, orn, parents = [], [], [], [], []
-            for link in links[1:]:
-                kinds.append(p.JOINT_FIXED if link.joint_type == "fixed" else
-                             p.JOINT_REVOLUTE if link.rotational else p.JOINT_PRISMATIC)
-                axes.append(link.axis.tolist())
-                pos.append(link.origin[:3, 3].tolist())
-                orn.append(matrix_to_quat(link.origin[:3, :3]).tolist())
-                parents.append(link.parent)     # pybullet: 0 is the base and k is link k-1, i.e. Kautham's k
-            n = len(links) - 1
-            home = np.array(body.home, float)
-            # base mass > 0: a static base would never be tested against the (static) obstacles
-            bid = p.createMultiBody(
-                baseMass=1.0, baseCollisionShapeIndex=shapes[0], basePosition=home[:3].tolist(),
-                baseOrientation=home[3:].tolist(), linkMasses=[1.0] * n,
-                linkCollisionShapeIndices=shapes[1:], linkVisualShapeIndices=[-1] * n,
-                linkPositions=pos, linkOrientations=orn, linkInertialFramePositions=[[0.0, 0.0, 0.0]] * n,
-                linkInertialFrameOrientations=[[0.0, 0.0, 0.0, 1.0]] * n, linkParentIndices=parents,
-                linkJointTypes=kinds, linkJointAxis=axes, flags=p.URDF_USE_SELF_COLLISION,
-                physicsClientId=cid)
-            if bid < 0:
-                raise ModelError(f"pybullet could not build robot '{body.name}'", file=str(model.file))
-            index_of = self._link_order(bid, n, body.name)
-            for b in range(1, len(links)):          # Kautham skips consecutive links, parent or not
-                if links[b].parent != b - 1:
-                    p.setCollisionFilterPair(bid, bid, index_of[b - 1], index_of[b], 0, physicsClientId=cid)
             movable = [k for k in range(1, len(links)) if links[k].joint_type != "fixed"]
-            rob = _Robot(i, body.name, model, bid, movable, [index_of[k] for k in movable], home, index_of,
-                         {j: k for k, j in enumerate(index_of)})
+            rob = _Robot(i, body.name, model, bid, movable, [index_of[k] for k in movable],
+                         np.array(body.home, float), index_of, {j: k for k, j in enumerate(index_of)})
             self._robots.append(rob)
             self._owner[bid] = ("robot", rob)
             self._margin[bid] = MARGIN
@@ -219,6 +212,40 @@ class PybulletWorld:
         self._controls = None
         self._now: list = []                         # the Conf row the robots are at
         self._layout()
+
+    def _robot_body(self, body, cid: int, shapes: list[int] | None = None) -> tuple[int, list[int]]:
+        """Build one robot multibody on client cid; (body id, Kautham link -> pybullet link index)."""
+        p = self._p
+        model = body.model
+        links = model.links
+        if shapes is None:
+            shapes = [self._convex_shape(link, f"{body.name}/{link.name}", cid) for link in links]
+        kinds, axes, pos, orn, parents = [], [], [], [], []
+        for link in links[1:]:
+            kinds.append(p.JOINT_FIXED if link.joint_type == "fixed" else
+                         p.JOINT_REVOLUTE if link.rotational else p.JOINT_PRISMATIC)
+            axes.append(link.axis.tolist())
+            pos.append(link.origin[:3, 3].tolist())
+            orn.append(matrix_to_quat(link.origin[:3, :3]).tolist())
+            parents.append(link.parent)     # pybullet: 0 is the base and k is link k-1, i.e. Kautham's k
+        n = len(links) - 1
+        home = np.array(body.home, float)
+        # base mass > 0: a static base would never be tested against the (static) obstacles
+        bid = p.createMultiBody(
+            baseMass=1.0, baseCollisionShapeIndex=shapes[0], basePosition=home[:3].tolist(),
+            baseOrientation=home[3:].tolist(), linkMasses=[1.0] * n,
+            linkCollisionShapeIndices=shapes[1:], linkVisualShapeIndices=[-1] * n,
+            linkPositions=pos, linkOrientations=orn, linkInertialFramePositions=[[0.0, 0.0, 0.0]] * n,
+            linkInertialFrameOrientations=[[0.0, 0.0, 0.0, 1.0]] * n, linkParentIndices=parents,
+            linkJointTypes=kinds, linkJointAxis=axes, flags=p.URDF_USE_SELF_COLLISION,
+            physicsClientId=cid)
+        if bid < 0:
+            raise ModelError(f"pybullet could not build robot '{body.name}'", file=str(model.file))
+        index_of = self._link_order(bid, n, body.name, cid)
+        for b in range(1, len(links)):          # Kautham skips consecutive links, parent or not
+            if links[b].parent != b - 1:
+                p.setCollisionFilterPair(bid, bid, index_of[b - 1], index_of[b], 0, physicsClientId=cid)
+        return bid, index_of
 
     def _layout(self) -> None:
         """Where each robot's numbers sit in a Conf row under the problem's current robot control set."""
@@ -251,12 +278,13 @@ class PybulletWorld:
             out.append((pose, list(values[s:s + rob.model.dof])))
         return out
 
-    def _link_order(self, bid: int, n: int, name: str) -> list[int]:
+    def _link_order(self, bid: int, n: int, name: str, cid: int | None = None) -> list[int]:
         """pybullet numbers multibody links depth-first; its link names keep the order they were given."""
         index_of = [-1] + [0] * n
         seen = set()
+        cid = self._cid if cid is None else cid
         for j in range(n):
-            label = self._p.getJointInfo(bid, j, physicsClientId=self._cid)[12].decode()
+            label = self._p.getJointInfo(bid, j, physicsClientId=cid)[12].decode()
             k = int(label[4:]) if label.startswith("link") and label[4:].isdigit() else -1
             if not 1 <= k <= n or k in seen:
                 raise ModelError(f"pybullet renamed the links of robot '{name}' ('{label}'); kauthpy "
@@ -279,11 +307,16 @@ class PybulletWorld:
                     self._always.append(Contact("self", rob.name, links[a].name, rob.name, links[b].name,
                                                 min(hits) + 2 * MARGIN))
                 p.setCollisionFilterPair(rob.body, rob.body, rob.pyb(a), rob.pyb(b), 0, physicsClientId=cid)
+                rob.rigid.append((rob.pyb(a), rob.pyb(b)))
 
     # ------------------------------------------------------------------ lifetime
 
     def close(self) -> None:
         """Disconnect the pybullet client (idempotent)."""
+        batch = getattr(self, "_batch", None)
+        if batch is not None:
+            self._batch = None
+            batch.close()
         cid = getattr(self, "_cid", -1)
         if cid >= 0:
             self._cid = -1
@@ -389,11 +422,13 @@ class PybulletWorld:
         if not ob.bodies:
             return
         frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
-        for bid, frame in zip(ob.bodies, frames):
+        copies = self._batch.obstacles.get(ob.name, ()) if self._batch is not None else ()
+        for k, (bid, frame) in enumerate(zip(ob.bodies, frames)):
             if bid >= 0:
-                self._p.resetBasePositionAndOrientation(bid, frame[:3, 3].tolist(),
-                                                        matrix_to_quat(frame[:3, :3]).tolist(),
-                                                        physicsClientId=self._cid)
+                pos, orn = frame[:3, 3].tolist(), matrix_to_quat(frame[:3, :3]).tolist()
+                self._p.resetBasePositionAndOrientation(bid, pos, orn, physicsClientId=self._cid)
+                if copies and copies[k] >= 0:
+                    self._p.resetBasePositionAndOrientation(copies[k], pos, orn, physicsClientId=self._batch.cid)
 
     def _obstacle(self, name: str) -> _Obstacle:
         ob = self._obstacles.get(name)
@@ -523,6 +558,7 @@ class PybulletWorld:
                     if i:
                         hot.insert(0, hot.pop(i))
                     return False
+        cleared = hot              # pairs a fresh query has just found clear at this very state
         p.performCollisionDetection(physicsClientId=cid)
         points = p.getContactPoints(physicsClientId=cid)
         if not points:
@@ -546,6 +582,8 @@ class PybulletWorld:
                     pairs[key] = excess
         for key in sorted(pairs, key=pairs.__getitem__):
             a, b, la, lb, limit = key
+            if cleared and key in cleared:
+                continue           # the same fresh query would give the same answer
             for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
                 if pt[8] <= limit:
                     self._remember(key)
@@ -559,14 +597,85 @@ class PybulletWorld:
         hot.insert(0, key)
         del hot[self.hot_pairs:]
 
-    def is_valid_batch(self, rows) -> np.ndarray:
-        """(m,) bool verdicts of an (m, d) array of Conf rows."""
+    def _batch_rows(self, rows) -> list[list[float]]:
         if self.problem.robot_controls is not self._controls:
             self._layout()
-        rows = np.asarray(rows, dtype=float)
-        if rows.ndim != 2 or rows.shape[1] != self._row_size:
-            raise ControlError(f"expected an (m, {self._row_size}) array of Conf rows, found shape {rows.shape}")
-        return np.fromiter((self.is_valid(r) for r in rows.tolist()), dtype=bool, count=len(rows))
+        arr = np.asarray(rows, dtype=float)
+        if arr.ndim != 2 or arr.shape[1] != self._row_size:
+            raise ControlError(f"expected an (m, {self._row_size}) array of Conf rows, found shape {arr.shape}")
+        if not np.isfinite(arr).all():
+            bad = arr[~np.isfinite(arr).all(axis=1)][0]
+            self._values(bad)                      # raises the ControlError of is_valid
+        return arr.tolist()
+
+    def is_valid_batch(self, rows) -> np.ndarray:
+        """(m,) bool verdicts of an (m, d) array of Conf rows, each exactly `is_valid`'s.
+
+        The rows are decided `batch_slots` at a time by one detection pass over copies of the robots
+        in a second pybullet client (see `_BatchWorld`); with an attached obstacle, or batch_slots <= 1,
+        row by row with `is_valid`.
+        """
+        values = self._batch_rows(rows)
+        out = np.ones(len(values), dtype=bool)
+        if self._always:
+            self.checks += len(values)
+            out[:] = False
+            return out
+        batch = self._batch_world()
+        if batch is None:
+            for i, v in enumerate(values):
+                out[i] = self.is_valid(v)
+            return out
+        k = batch.slots
+        for start in range(0, len(values), k):
+            part = values[start:start + k]
+            out[start:start + len(part)] = batch.verdicts(part, first_only=False)
+        self.checks += len(values)
+        return out
+
+    def first_invalid(self, rows) -> int:
+        """Index of the first row (in the given order) that `is_valid` rejects, or -1 if none.
+
+        The motion checker's call: rows are decided in passes of `batch_slots` states and the work
+        stops after the pass that holds the first invalid row.  Rows after it are not decided.
+        """
+        values = self._batch_rows(rows)
+        if not values:
+            return -1
+        if self._always:
+            self.checks += 1
+            return 0
+        batch = self._batch_world()
+        if batch is None:
+            for i, v in enumerate(values):
+                if not self.is_valid(v):
+                    return i
+            return -1
+        k = batch.slots
+        for start in range(0, len(values), k):
+            part = values[start:start + k]
+            verdicts = batch.verdicts(part, first_only=True)
+            self.checks += len(verdicts)
+            if not verdicts[-1]:
+                return start + len(verdicts) - 1
+        return -1
+
+    def prepare_batch(self) -> None:
+        """Build the batch client now (otherwise the first is_valid_batch / first_invalid builds it)."""
+        self._batch_world()
+
+    def _batch_world(self) -> "_BatchWorld | None":
+        if self._attached or self.batch_slots <= 1:
+            return None                            # an attached obstacle moves with a link: one at a time
+        b = self._batch
+        if b is None or b.slots != self.batch_slots:
+            if b is not None:
+                b.close()
+                self._batch = None
+            b = self._batch = _BatchWorld(self, self.batch_slots)
+        if b.controls is not self._controls:
+            b.layout()
+        return b
 
     def check(self, row: Sequence[float]) -> CollisionReport:
         """Verdict and every touching pair of bodies/links for a Conf row (slower than is_valid)."""
@@ -606,6 +715,175 @@ class PybulletWorld:
             return ob.name, ob.model.links[0].name
         ob, index = rec
         return ob.name, ob.model.links[index].name
+
+
+class _BatchWorld:
+    """A second DIRECT client holding the obstacles and `slots` copies of every robot.
+
+    Copy k of every robot is in collision group 1 << (k + 2) with mask group | static, so copies of
+    different slots never meet, while each slot sees the obstacles, its own robots' self pairs (with
+    the same pair filters as the main world) and its robot-robot pairs: one detection pass decides
+    `slots` states.  Every state is decided with `is_valid`'s rule (deep points decide, shallow ones
+    and every obstacle pair get a fresh getClosestPoints on that slot's copies), so its verdict is the
+    same.  A slot not used by a pass is parked far away at the last state it proved collision-free.
+    """
+
+    def __init__(self, world: PybulletWorld, slots: int):
+        p = self._p = world._p
+        self.world = world
+        self.slots = int(slots)
+        self.cid = p.connect(p.DIRECT)
+        if self.cid < 0:
+            raise KauthpyError("pybullet could not start a second DIRECT client")
+        self.margin: dict[int, float] = {}
+        self.concave: set[int] = set()
+        self.obstacles: dict[str, list[int]] = {}
+        self.slot_of: dict[int, int] = {}
+        self.bodies: list[list[int]] = []          # slot -> body of each robot
+        self.controls = None
+        try:
+            self._build()
+        except BaseException:
+            self.close()
+            raise
+
+    def _build(self) -> None:
+        p, cid, w = self._p, self.cid, self.world
+        p.setPhysicsEngineParameter(contactBreakingThreshold=max(BREAKING, w.touch + BREAKING), physicsClientId=cid)
+        margin = max(0.0, w.touch)
+        for name, ob in w._obstacles.items():
+            copies = []
+            if ob.bodies:
+                frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+                for link, frame, bid0 in zip(ob.model.links, frames, ob.bodies):
+                    if bid0 < 0:
+                        copies.append(-1)
+                        continue
+                    shape = w._concave_shape(link_trimesh(link), f"{name}/{link.name}", cid)
+                    bid = p.createMultiBody(0, shape, basePosition=frame[:3, 3].tolist(),
+                                            baseOrientation=matrix_to_quat(frame[:3, :3]).tolist(),
+                                            physicsClientId=cid)
+                    p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
+                    self.margin[bid] = margin
+                    self.concave.add(bid)
+                    copies.append(bid)
+            self.obstacles[name] = copies
+        shapes = [[w._convex_shape(link, f"{rob.name}/{link.name}", cid) for link in rob.model.links]
+                  for rob in w._robots]
+        for k in range(self.slots):
+            group = 1 << (k + 2)
+            row = []
+            for rob, body, sh in zip(w._robots, w.problem.robots, shapes):
+                bid, index_of = w._robot_body(body, cid, sh)
+                if index_of != rob.index_of:
+                    raise ModelError(f"pybullet numbered the links of a copy of robot '{rob.name}' differently")
+                for a, b in rob.rigid:
+                    p.setCollisionFilterPair(bid, bid, a, b, 0, physicsClientId=cid)
+                for link in range(-1, p.getNumJoints(bid, physicsClientId=cid)):
+                    p.setCollisionFilterGroupMask(bid, link, group, group | _STATIC_GROUP, physicsClientId=cid)
+                self.margin[bid] = MARGIN
+                self.slot_of[bid] = k
+                row.append(bid)
+            self.bodies.append(row)
+        self.safe: list | None = None              # a row proved collision-free, for parking
+        self.parked = [False] * self.slots
+        self.state_ok = [False] * self.slots      # the slot's state was proved collision-free
+        for k in range(self.slots):
+            self._park(k)
+
+    def layout(self) -> None:
+        """Follow the main world's Conf-row layout (the problem's robot control set)."""
+        w = self.world
+        self.plans = [[(bid,) + plan[1:] for bid, plan in zip(row, w._plan)] for row in self.bodies]
+        self.homes = [(r.home[:3].tolist(), r.home[3:].tolist(), r.se3) for r in w._robots]
+        self.controls = w._controls
+        self.safe = None
+        for k in range(self.slots):
+            self.parked[k] = False
+            self.state_ok[k] = False
+            self._park(k)
+
+    def _park(self, k: int) -> None:
+        p, cid = self._p, self.cid
+        if not self.state_ok[k] and self.safe is not None:
+            self._apply(k, self.safe)              # no self-collision while waiting
+            self.state_ok[k] = True
+        for r, bid in enumerate(self.bodies[k]):
+            p.resetBasePositionAndOrientation(bid, [_PARK + 100.0 * k, _PARK + 100.0 * r, _PARK], [0, 0, 0, 1],
+                                              physicsClientId=cid)
+        self.parked[k] = True
+
+    def _apply(self, k: int, values: list) -> None:
+        p, cid = self._p, self.cid
+        if self.parked[k]:
+            for bid, (pos, orn, se3) in zip(self.bodies[k], self.homes):
+                if not se3:
+                    p.resetBasePositionAndOrientation(bid, pos, orn, physicsClientId=cid)
+            self.parked[k] = False
+        for body, se3, s, joints, columns in self.plans[k]:
+            if se3:
+                p.resetBasePositionAndOrientation(body, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
+            if joints:
+                p.resetJointStatesMultiDof(body, joints, [[values[c]] for c in columns], physicsClientId=cid)
+
+    def verdicts(self, part: list[list[float]], first_only: bool) -> list[bool]:
+        """Verdicts of up to `slots` rows from one detection pass; with first_only, up to the first False."""
+        p, cid = self._p, self.cid
+        m = len(part)
+        for k, values in enumerate(part):
+            self._apply(k, values)
+        for k in range(m, self.slots):
+            if not self.parked[k]:
+                self._park(k)
+        p.performCollisionDetection(physicsClientId=cid)
+        points = p.getContactPoints(physicsClientId=cid)
+        deep = [False] * m
+        pairs: list[dict] = [{} for _ in range(m)]
+        if points:
+            margin, touch, concave, slot_of = self.margin, self.world.touch, self.concave, self.slot_of
+            for cp in points:
+                a, b = cp[1], cp[2]
+                k = slot_of.get(a)
+                if k is None:
+                    k = slot_of[b]
+                if k >= m or deep[k]:
+                    continue
+                limit = touch - margin[a] - margin[b]
+                excess = cp[8] - limit
+                if excess < -TRUST:
+                    deep[k] = True
+                elif excess < 0.0 or a in concave or b in concave:
+                    key = (a, b, cp[3], cp[4], limit)
+                    got = pairs[k]
+                    if excess < got.get(key, math.inf):
+                        got[key] = excess
+        out = []
+        for k in range(m):
+            ok = not deep[k]
+            if ok and pairs[k]:
+                got = pairs[k]
+                for a, b, la, lb, limit in sorted(got, key=got.__getitem__):
+                    if any(pt[8] <= limit for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)):
+                        ok = False
+                        break
+            self.state_ok[k] = ok
+            out.append(ok)
+            if ok:
+                self.safe = part[k]
+            elif first_only:
+                for j in range(k + 1, m):
+                    self.state_ok[j] = False
+                break
+        return out
+
+    def close(self) -> None:
+        cid = self.cid
+        if cid >= 0:
+            self.cid = -1
+            try:
+                self._p.disconnect(physicsClientId=cid)
+            except Exception:
+                pass
 
 
 def _rigid(links, a: int, b: int) -> bool:

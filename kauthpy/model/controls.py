@@ -90,6 +90,42 @@ class ControlSet:
             row[base.col:base.col + 7] = base.pose((base.offsets + base.K @ d).tolist())
         return row
 
+    def conf_batch(self, C: np.ndarray) -> np.ndarray:
+        """`conf` of every row of an (m, p) array of control vectors: an (m, d) array, row i equal
+        (bit for bit) to conf(C[i]); the joint block is one matrix product, base poses are `pose`."""
+        f = self._fast()
+        D = np.asarray(C, dtype=float).reshape(-1, len(self.names)) - 0.5
+        out = np.empty((len(D), f.size))
+        if f.joint_cols.size:
+            P = D @ f.joint_K.T
+            P += f.joint_offsets
+            np.minimum(np.maximum(P, 0.0, out=P), 1.0, out=P)
+            V = P * f.span
+            V += f.lower
+            np.minimum(np.maximum(V, f.lo, out=V), f.hi, out=V)
+            V *= f.movable_f
+            out[:, f.joint_cols] = V
+        for base in f.bases:
+            B = D @ base.K.T
+            B += base.offsets
+            pose = base.pose
+            out[:, base.col:base.col + 7] = [pose(p6) for p6 in B.tolist()]
+        return out
+
+    def within_bounds_batch(self, C: np.ndarray) -> np.ndarray:
+        """`within_bounds` of every row of an (m, p) array of control vectors, as an (m,) bool array."""
+        D = np.asarray(C, dtype=float).reshape(-1, len(self.names)) - 0.5
+        ok = np.ones(len(D), dtype=bool)
+        for k, o, se3 in zip(self.K, self.offsets, self.se3):
+            if not se3:
+                k, o = k[6:], o[6:]
+            if not len(o):
+                continue
+            P = D @ k.T
+            P += o
+            ok &= (P.min(axis=1) >= 0.0) & (P.max(axis=1) <= 1.0)
+        return ok
+
     def _fast(self) -> "_ConfMap":
         """The stacked affine maps used by `conf` (built once per control set)."""
         f = self.__dict__.get("_fastmap")

@@ -38,6 +38,16 @@ class RowStore:
                       if rr >= np.finfo(float).eps]
         self.L = [np.empty((capacity, len(idx))) for idx, _, _ in self._lin]
         self.N2 = [np.empty(capacity) for _ in self._lin]  # squared norms, for the fast nearest()
+        # the fast nearest(): -2 x (exact: a power of two) of the single linear group, and how to
+        # read that group and the quaternion groups off a query row without numpy fancy indexing
+        self.M2 = np.empty((capacity, len(self._lin[0][0]))) if len(self._lin) == 1 else None
+        self._fast = None
+        if len(self._lin) == 1:
+            idx, w, _ = self._lin[0]
+            contiguous = len(idx) and np.array_equal(idx, np.arange(idx[0], idx[0] + len(idx)))
+            self._fast = (slice(int(idx[0]), int(idx[0]) + len(idx)) if contiguous else idx,
+                          None if np.all(w == 1.0) else w)
+        self._quat_py = [idx.tolist() for idx, _ in self._quat]
         self.Q = [np.empty((capacity, 4)) for _ in self._quat]
         self._qconst: list[list[float] | None] = [None] * len(self._quat)  # shared orientation, if any
         self._qmixed = [False] * len(self._quat)
@@ -55,6 +65,8 @@ class RowStore:
 
         self.X = bigger(self.X)
         self.alive = bigger(self.alive)
+        if self.M2 is not None:
+            self.M2 = bigger(self.M2)
         self.L = [bigger(a) for a in self.L]
         self.N2 = [bigger(a) for a in self.N2]
         self.Q = [bigger(a) for a in self.Q]
@@ -70,6 +82,8 @@ class RowStore:
             v = q[idx] * w
             arr[i] = v
             n2[i] = v @ v
+        if self.M2 is not None:
+            self.M2[i] = self.L[0][i] * -2.0
         for k, (arr, (idx, _)) in enumerate(zip(self.Q, self._quat)):
             v = q[idx]
             arr[i] = v
@@ -121,20 +135,21 @@ class RowStore:
         """True when the metric reduces to one weighted Euclidean norm for this query."""
         if len(self._lin) != 1:
             return False
-        for k, (idx, _) in enumerate(self._quat):
-            if self._qmixed[k] or q[idx].tolist() != self._qconst[k]:
-                return False
+        if self._quat:
+            ql = q.tolist()
+            for k, idx in enumerate(self._quat_py):
+                if self._qmixed[k] or [ql[i] for i in idx] != self._qconst[k]:
+                    return False
         return True
 
     def nearest(self, q: np.ndarray) -> tuple[int, float]:
         """(index, distance) of the nearest stored row."""
         n = self.n
         if n > 64 and self._single_group(q):
-            # argmin |x - v|^2 = argmin (|x|^2 - 2 x.v): one matrix-vector product
-            idx, w, _ = self._lin[0]
-            v = q[idx] * w
-            t = self.L[0][:n] @ v
-            t *= -2.0
+            # argmin |x - v|^2 = argmin (|x|^2 - 2 x.v): one matrix-vector product (-2 x stored)
+            sel, w = self._fast
+            v = q[sel] if w is None else q[sel] * w
+            t = self.M2[:n] @ v
             t += self.N2[0][:n]  # removed rows hold +inf here
             i = int(t.argmin())
             return i, self.layout.distance(self.X[i], q)

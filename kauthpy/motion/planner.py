@@ -27,7 +27,7 @@ from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
 from kauthpy.motion.registry import PlannerEntry, available, get_planner
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
-from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, ValidSampler,
+from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, UniformStream, ValidSampler,
                                      install_samplers)
 from kauthpy.motion.space import (CheckCounter, EdgeResolution, Layout, MotionChecker, OmplSpace,
                                   edge_resolution, ompl_validity_fn, path_length)
@@ -135,7 +135,9 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     if seed is None:
         seed = int(np.random.SeedSequence().generate_state(1)[0] & 0x7FFFFFFF)
     seed = int(seed)
-    rng = np.random.default_rng(seed)
+    # one stream of the seed's doubles for every sampler and planner (UniformStream: the same
+    # numbers as the Generator, drawn a block at a time)
+    rng = UniformStream(np.random.default_rng(seed))
     ompl_seed = seed_ompl(seed)
 
     layout = Layout(problem.robots)

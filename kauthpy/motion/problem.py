@@ -58,6 +58,11 @@ class MotionProblem:
     controls_within_bounds, if given, is Kautham's Sample::getwithinbounds (every normalized DOF
     parameter in [0, 1]); samplers retry up to 100 draws until it holds. Without it only the
     conf row's OMPL bounds are checked.
+
+    Optional fast paths (same answers as the row-by-row callables): first_invalid(rows) is the index
+    of the first row is_valid rejects, in order, or -1 (the motion checker's edge test);
+    controls_to_conf_batch (m, p) -> (m, d) and controls_within_bounds_batch (m, p) -> (m,) map and
+    test many control vectors at once (the samplers draw them in blocks).
     """
 
     robots: list[RobotLayout]
@@ -69,6 +74,9 @@ class MotionProblem:
     frozen_controls: np.ndarray | None = None
     is_valid_batch: Callable[[np.ndarray], np.ndarray] | None = None
     controls_within_bounds: Callable[[np.ndarray], bool] | None = None
+    first_invalid: Callable[[np.ndarray], int] | None = None
+    controls_to_conf_batch: Callable[[np.ndarray], np.ndarray] | None = None
+    controls_within_bounds_batch: Callable[[np.ndarray], np.ndarray] | None = None
 
     def __post_init__(self) -> None:
         self.init = np.asarray(self.init, dtype=float).ravel()

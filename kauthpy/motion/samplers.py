@@ -16,9 +16,80 @@ from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.space import Layout, MotionChecker, StateCodec
 
 MAX_TRIALS = 100  # Kautham: draws to get a within-bounds sample / a near sample
+BLOCK_MIN, BLOCK_MAX = 8, 64  # control vectors StateSampler maps per numpy call (adaptive)
 GAUSSIAN_SIGMA = 0.1  # Kautham KauthamValidStateSampler
 SDK_LEVEL = 3  # Kautham KauthamValidStateSampler
 SAMPLER_NAMES = {0: "random", 1: "halton", 2: "sdk", 3: "gaussian"}
+
+
+# ----------------------------------------------------------------------------------------------
+# the random numbers
+
+
+class UniformStream:
+    """The doubles a numpy Generator's random() returns, drawn from it a block at a time.
+
+    random() / random(n) / random((m, p)) hand out exactly the numbers the Generator itself would
+    (its doubles form one sequence however they are grouped), so planners and samplers sharing a
+    stream draw what they drew from the Generator.  `pos` counts the doubles handed out; `peek`
+    reads ahead without consuming, which lets StateSampler map many control vectors in one call.
+    Other methods (integers, normal, uniform) go to the Generator itself, past what the stream has
+    already drawn.
+    """
+
+    BLOCK = 2048
+
+    def __init__(self, rng: np.random.Generator):
+        self.rng = rng
+        self._buf = np.empty(0)
+        self._head = 0
+        self._base = 0
+
+    @property
+    def pos(self) -> int:
+        """Doubles handed out so far."""
+        return self._base + self._head
+
+    def _ensure(self, n: int) -> None:
+        avail = len(self._buf) - self._head
+        if avail < n:
+            more = self.rng.random(max(self.BLOCK, n - avail))
+            self._buf = np.concatenate([self._buf[self._head:], more])
+            self._base += self._head
+            self._head = 0
+
+    def random(self, size=None):
+        """Like Generator.random: a float, or an array of the given size/shape."""
+        if size is None:
+            if self._head >= len(self._buf):
+                self._ensure(1)
+            v = self._buf[self._head]
+            self._head += 1
+            return float(v)
+        shape = (int(size),) if np.isscalar(size) else tuple(int(x) for x in size)
+        n = int(np.prod(shape)) if shape else 1
+        self._ensure(n)
+        out = self._buf[self._head:self._head + n].reshape(shape).copy()
+        self._head += n
+        return out
+
+    def skip(self, n: int) -> None:
+        """Consume n doubles."""
+        self._ensure(n)
+        self._head += n
+
+    def peek(self, n: int) -> np.ndarray:
+        """The next n doubles, not consumed (a view: do not write)."""
+        self._ensure(n)
+        return self._buf[self._head:self._head + n]
+
+    def __getattr__(self, name):
+        return getattr(self.rng, name)
+
+
+def as_stream(rng) -> UniformStream:
+    """rng itself if it is a UniformStream, else a stream over the Generator."""
+    return rng if isinstance(rng, UniformStream) else UniformStream(rng)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -34,6 +105,8 @@ class ControlMap:
                        else np.zeros(0, dtype=np.intp))
         self._to_conf = problem.controls_to_conf
         self._within = problem.controls_within_bounds
+        self._to_conf_batch = getattr(problem, "controls_to_conf_batch", None)
+        self._within_batch = getattr(problem, "controls_within_bounds_batch", None)
         self.layout = layout
 
     def freeze(self, c: np.ndarray) -> np.ndarray:
@@ -53,6 +126,30 @@ class ControlMap:
     def within_bounds(self, c: np.ndarray, q: np.ndarray) -> bool:
         """Kautham's getwithinbounds (when the problem gives it) and the OMPL bounds of q."""
         return self.within(c) and self.layout.in_bounds(q)
+
+    @property
+    def batched(self) -> bool:
+        """Whether the problem maps many control vectors in one call."""
+        return self._to_conf_batch is not None
+
+    def conf_batch(self, C: np.ndarray) -> np.ndarray:
+        """conf of every row of C (m, p): one call when the problem has a batch map."""
+        if self._to_conf_batch is not None:
+            return np.asarray(self._to_conf_batch(C), dtype=float)
+        return np.array([self.conf(c) for c in C]).reshape(len(C), self.layout.dim)
+
+    def within_bounds_batch(self, C: np.ndarray, Q: np.ndarray) -> np.ndarray:
+        """within_bounds of every (row of C, row of Q) pair, as an (m,) bool array."""
+        if self._within is None:
+            ok = np.ones(len(C), dtype=bool)
+        elif self._within_batch is not None:
+            ok = np.asarray(self._within_batch(C), dtype=bool).copy()
+        else:
+            ok = np.array([bool(self._within(c)) for c in C], dtype=bool)
+        if ok.any():
+            ok &= np.asarray(self.layout.in_bounds(Q), dtype=bool) if len(Q) > 16 else \
+                np.array([self.layout.in_bounds_list(q) for q in Q.tolist()], dtype=bool)
+        return ok
 
 
 # ----------------------------------------------------------------------------------------------
@@ -191,23 +288,66 @@ class SDKSequence:
 
 
 class StateSampler:
-    """Kautham's KauthamStateSampler in numpy: conf rows from uniform controls."""
+    """Kautham's KauthamStateSampler in numpy: conf rows from uniform controls.
 
-    def __init__(self, cmap: ControlMap, rng: np.random.Generator):
+    sample_uniform maps control vectors a block at a time: it reads the next doubles of its stream
+    ahead (UniformStream.peek), at the stride its recent calls came at (the planner may draw other
+    numbers between samples, e.g. RRT's goal-bias test), maps the block in one call and hands rows
+    out while the stream is where the block expected; any other position maps a new block.  Every
+    sample is the one the row-by-row draw would give at that point of the stream.
+    """
+
+    def __init__(self, cmap: ControlMap, rng):
         self.cmap = cmap
-        self.rng = rng
+        self.rng = as_stream(rng)
         self.layout = cmap.layout
+        self._start = -1        # stream position of the block's first control vector
+        self._stride = cmap.p   # doubles between the block's control vectors
+        self._Q: list = []      # the block's conf rows (arrays)
+        self._ok: list = []     # ... and their within-bounds verdicts
+        self._last = None       # stream position of the last control vector handed out
+        self._size = BLOCK_MIN
 
     def draw(self) -> tuple[np.ndarray, np.ndarray]:
         """One uniform control vector (frozen reset) and its conf row."""
         c = self.cmap.freeze(self.rng.random(self.cmap.p))
         return c, self.cmap.conf(c)
 
+    def _block(self, pos: int) -> None:
+        p = self.cmap.p
+        gap = pos - self._last if self._last is not None else p
+        stride = gap if p <= gap <= 8 * p + 8 else p
+        # without a batch map a block would map rows one by one anyway: one row, no waste
+        m = self._size if self.cmap.batched else 1
+        idx = (np.arange(m) * stride)[:, None] + np.arange(p)
+        C = self.rng.peek(int(idx[-1, -1]) + 1)[idx]
+        self.cmap.freeze(C.T)                      # frozen controls reset, column-wise
+        Q = self.cmap.conf_batch(C)
+        self._ok = self.cmap.within_bounds_batch(C, Q).tolist()
+        self._Q = list(Q)
+        self._start, self._stride = pos, stride
+
+    def _next(self) -> tuple[np.ndarray, bool]:
+        """The conf row of the control vector at the stream's position, its verdict; consumes it."""
+        st = self.rng
+        pos = st.pos
+        k, r = divmod(pos - self._start, self._stride) if self._start >= 0 else (0, 1)
+        if r or not 0 <= k < len(self._Q):
+            if self._start >= 0:   # used up: map more next time; else the stride changed: fewer
+                used_up = r == 0 and k == len(self._Q)
+                self._size = min(BLOCK_MAX, self._size * 2) if used_up else max(BLOCK_MIN, self._size // 2)
+            self._block(pos)
+            k = 0
+        q, ok = self._Q[k], self._ok[k]
+        st.skip(self.cmap.p)
+        self._last = pos
+        return q, ok
+
     def sample_uniform(self) -> np.ndarray:
         """A conf row; up to 100 draws until within bounds (else the last draw, as Kautham)."""
         for _ in range(MAX_TRIALS):
-            c, q = self.draw()
-            if self.cmap.within_bounds(c, q):
+            q, ok = self._next()
+            if ok:
                 break
         return q
 
@@ -246,14 +386,14 @@ class ValidSampler:
                  *, sigma: float = GAUSSIAN_SIGMA, gaussian_kernel: str = "kautham", attempts: int = MAX_TRIALS):
         self.cmap = cmap
         self.checker = checker
-        self.rng = rng
         self.kind = int(kind) if int(kind) in SAMPLER_NAMES else 0
         self.sigma = sigma
         self.kernel = gaussian_kernel
         self.attempts = attempts
         p = cmap.p
-        self.near_sampler = StateSampler(cmap, rng)
         start = int(rng.integers(0, 1 << 16))
+        self.rng = as_stream(rng)
+        self.near_sampler = StateSampler(cmap, self.rng)
         self.sequence = {1: HaltonSequence(p, start), 2: SDKSequence(p, SDK_LEVEL, start)}.get(self.kind)
 
     @property

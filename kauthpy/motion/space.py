@@ -34,6 +34,7 @@ KAUTHAM_SEGMENT_COUNT = 5  # Kautham's _validSegmentCount: checks per Range step
 DEFAULT_CAPS = {"R3": 0.02, "SO3": 0.025, "Rn": 0.05}
 
 RESOLUTION_MODES = ("default", "kautham")
+ARRAY_EDGE = 6  # edges of more segments are interpolated and bounds-checked as one numpy array
 
 
 # ----------------------------------------------------------------------------------------------
@@ -248,8 +249,43 @@ class Layout:
                         row[i] = q1[k]
         return rows
 
+    def interp_array(self, a: np.ndarray, b: np.ndarray, ts: list[float]) -> np.ndarray:
+        """interp_lists as an (m, d) array, bit for bit: the same operations element-wise in numpy,
+        the slerp weights from math.sin as interp_lists takes them."""
+        T = np.array(ts)[:, None]
+        out = a + (b - a) * T
+        for qi in self._quat_py:
+            q1 = [float(a[i]) for i in qi]
+            q2 = [float(b[i]) for i in qi]
+            dq = q1[0] * q2[0] + q1[1] * q2[1] + q1[2] * q2[2] + q1[3] * q2[3]
+            adq = abs(dq)
+            theta = 0.0 if adq > 1.0 - MAX_QUATERNION_NORM_ERROR else math.acos(adq)
+            cols = list(qi)
+            if theta > DBL_EPS:
+                d = 1.0 / math.sin(theta)
+                s0 = np.array([math.sin((1.0 - t) * theta) for t in ts])[:, None]
+                s1 = np.array([math.sin(t * theta) for t in ts])[:, None]
+                if dq < 0:
+                    s1 = -s1
+                out[:, cols] = (np.array(q1) * s0 + np.array(q2) * s1) * d
+            else:
+                out[:, cols] = q1
+        return out
+
+    def in_bounds_rows(self, X: np.ndarray) -> np.ndarray:
+        """in_bounds_list of every row of an (m, d) array, vectorised (the same tests)."""
+        lin = X[:, self.lin_idx]
+        ok = ~((lin - DBL_EPS > self.lin_hi) | (lin + DBL_EPS < self.lin_lo) | ~np.isfinite(lin)).any(-1)
+        for qa, qb, qc, qd in self._quat_py:
+            n2 = X[:, qa] * X[:, qa] + X[:, qb] * X[:, qb] + X[:, qc] * X[:, qc] + X[:, qd] * X[:, qd]
+            norm = np.where(np.abs(n2 - 1.0) > DBL_EPS, np.sqrt(n2), 1.0)
+            ok &= np.abs(norm - 1.0) < MAX_QUATERNION_NORM_ERROR
+        return ok
+
     def interpolate(self, a: np.ndarray, b: np.ndarray, t) -> np.ndarray:
         """OMPL interpolate(a, b, t): linear positions/joints, slerp quaternions; t scalar or (m,)."""
+        if type(t) is float and type(a) is np.ndarray and type(b) is np.ndarray and self.dim <= 512:  # steer
+            return np.array(self.interp_lists(a.tolist(), b.tolist(), (t,))[0])
         tt = np.asarray(t, dtype=float)
         ts = tt.reshape(-1)
         if len(ts) * self.dim <= 512:
@@ -532,13 +568,18 @@ def ompl_validity_fn(osp: OmplSpace, is_valid: Callable[[np.ndarray], bool],
 
 
 class MotionChecker:
-    """Numpy DiscreteMotionValidator: states and edges checked exactly as OMPL would, counted."""
+    """Numpy DiscreteMotionValidator: states and edges checked exactly as OMPL would, counted.
+
+    The counter counts the states OMPL's validator would test: an edge's states in OMPL's order up
+    to and including the first invalid one, however many the collision world decided in one pass.
+    """
 
     def __init__(self, layout: Layout, problem: MotionProblem, leaf_lengths: np.ndarray,
                  counter: CheckCounter):
         self.layout = layout
         self.is_valid = problem.is_valid
         self.is_valid_batch = problem.is_valid_batch
+        self.first_invalid = getattr(problem, "first_invalid", None)
         self.leaf_lengths = np.asarray(leaf_lengths, dtype=float)
         self._lengths_py = self.leaf_lengths.tolist()
         self.counter = counter
@@ -553,28 +594,49 @@ class MotionChecker:
         """OMPL validSegmentCount(a, b)."""
         return self.layout.segment_count(a, b, self._lengths_py)
 
-    def _rows_valid(self, rows: list[list[float]]) -> bool:
-        """All rows valid, in order with early exit (batched in growing chunks with is_valid_batch)."""
-        counter = self.counter
-        in_bounds = self.layout.in_bounds_list
-        if self.is_valid_batch is not None:
-            n = len(rows)
-            start, chunk = 0, 4
-            while start < n:
-                part = rows[start:start + chunk]
-                counter.calls += len(part)
-                if not all(in_bounds(r) for r in part) or not np.all(self.is_valid_batch(np.array(part))):
-                    return False
-                start += chunk
-                chunk *= 2
-            return True
-        is_valid = self.is_valid
-        array = np.array
-        for r in rows:
-            counter.calls += 1
-            if not in_bounds(r) or not is_valid(array(r)):
-                return False
-        return True
+    def _first_bad(self, rows) -> int:
+        """Index of the first row failing bounds or is_valid (OMPL's order: each row bounds, then
+        collision), or -1; the collision world is asked only about the rows before the first
+        out-of-bounds one.  rows: a list of lists or an (m, d) array."""
+        n = len(rows)
+        limit = n
+        if isinstance(rows, np.ndarray):
+            ok = self.layout.in_bounds_rows(rows)
+            if not ok.all():
+                limit = int(np.argmin(ok))
+        else:
+            in_bounds = self.layout.in_bounds_list
+            for i, r in enumerate(rows):
+                if not in_bounds(r):
+                    limit = i
+                    break
+        todo = rows if limit == n else rows[:limit]
+        if len(todo):
+            if self.first_invalid is not None:
+                i = self.first_invalid(todo if isinstance(todo, np.ndarray) else np.array(todo))
+                if i >= 0:
+                    return int(i)
+            elif self.is_valid_batch is not None:
+                start, chunk = 0, 4
+                while start < len(todo):
+                    part = todo[start:start + chunk]
+                    ok = np.asarray(self.is_valid_batch(np.asarray(part, dtype=float)), dtype=bool)
+                    if not ok.all():
+                        return start + int(np.argmin(ok))
+                    start += chunk
+                    chunk *= 2
+            else:
+                is_valid = self.is_valid
+                for i, r in enumerate(todo):
+                    if not is_valid(np.asarray(r, dtype=float)):
+                        return i
+        return -1 if limit == n else limit
+
+    def _rows_valid(self, rows) -> bool:
+        """All rows valid, in order with early exit; counts the rows OMPL would have tested."""
+        bad = self._first_bad(rows)
+        self.counter.calls += len(rows) if bad < 0 else bad + 1
+        return bad < 0
 
     def check_motion(self, a: np.ndarray, b: np.ndarray, check_end: bool = True) -> bool:
         """OMPL checkMotion(a, b): b first (unless check_end=False), then the bisection order."""
@@ -587,6 +649,8 @@ class MotionChecker:
         ts = self._orders.get(nd)
         if ts is None:
             ts = self._orders[nd] = [k / nd for k in bisection_order(nd)]
+        if nd > ARRAY_EDGE:
+            return self._rows_valid(self.layout.interp_array(a, b, ts))
         return self._rows_valid(self.layout.interp_lists(al, bl, ts))
 
     def last_valid(self, a: np.ndarray, b: np.ndarray) -> tuple[bool, float]:
@@ -595,9 +659,10 @@ class MotionChecker:
         nd = self.layout.segment_count(al, bl, self._lengths_py)
         if nd > 1:
             rows = self.layout.interp_lists(al, bl, [j / nd for j in range(1, nd)])
-            for j in range(1, nd):
-                if not self.valid(np.array(rows[j - 1])):
-                    return False, (j - 1) / nd
+            bad = self._first_bad(rows)
+            self.counter.calls += len(rows) if bad < 0 else bad + 1
+            if bad >= 0:
+                return False, bad / nd
         if not self.valid(b):
             return False, (nd - 1) / nd if nd > 0 else 0.0
         return True, 1.0

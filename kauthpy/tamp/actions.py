@@ -1,7 +1,7 @@
 """Action-plugin discovery: import `actions/*.py` by path, validate at load time, look plugins up by name.
 
 Search order: the `--actions` folders, then `actions/` beside the tampconfig, then the built-ins shipped
-in `kauthpy/actions/`; an earlier folder overrides a later one for the same action. Names compare
+as the package `kauthpy.builtin_actions` (the repository's top-level `actions/`); an earlier folder overrides a later one for the same action. Names compare
 case-insensitively with `_` and `-` ignored (`APPROACHSECTION.py` serves `approach_section`). Each file is
 imported as `kauthpy_actions.<folder-hash>.<stem>` without touching sys.path; a file that fails to import
 or to validate becomes an `ActionPluginError` in `registry.errors` while the other files still load.
@@ -118,10 +118,11 @@ def _rank(dirs: tuple[ActionDir, ...], folder: Path) -> int:
 
 
 def builtin_dir() -> Path:
-    """The folder of the built-in plugins shipped inside the package (kauthpy/actions/)."""
-    from .. import actions as builtin
+    """The folder of the built-in plugins: the package kauthpy.builtin_actions (the repository's actions/)."""
+    import importlib
 
-    return Path(os.path.abspath(builtin.__file__)).parent
+    builtin = importlib.import_module("kauthpy.builtin_actions")
+    return Path(os.path.abspath(next(iter(builtin.__path__))))
 
 
 def action_search_path(tampconfig: str | Path | None = None,

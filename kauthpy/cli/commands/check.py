@@ -1,4 +1,10 @@
-"""Load a Kautham problem with everything it references and report what is wrong (exit 0 when fine)."""
+"""Check a Kautham problem or a tampconfig with everything it names and report what is wrong.
+
+A problem (<Problem>): its models, control files, planner, parameters and query. A tampconfig
+(<Config>): the PDDL domain and problem, the Kautham problem, the control files and every control
+vector against its control file, and the action plugins (--actions folders, actions/ beside the
+tampconfig, the built-ins): one per PDDL action, each entry checked by its plugin. Exit 0 when fine.
+"""
 
 from __future__ import annotations
 
@@ -9,15 +15,17 @@ from ..options import add_json, add_models
 
 
 def add_arguments(p) -> None:
-    p.add_argument("file", help="Kautham problem file (.xml)")
+    p.add_argument("file", help="Kautham problem file or tampconfig (.xml)")
+    p.add_argument("--actions", action="append", default=[], metavar="DIR",
+                   help="a folder of action plugins, searched before actions/ beside a tampconfig (repeatable)")
     add_models(p)
     add_json(p)
 
 
 def run(args) -> int:
-    from ...checks import check_problem
+    from ...checks import check_file
 
-    report = check_problem(args.file, tuple(args.models))
+    report = check_file(args.file, tuple(args.models), tuple(args.actions))
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:

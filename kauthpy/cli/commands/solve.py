@@ -1,0 +1,114 @@
+"""Plan a tampconfig's task and every action's motions, and write the Kautham task file.
+
+Reads the tampconfig and every file it names, plans the PDDL task (the plan is validated against the
+domain), refines each step with its action plugin (actions/ beside the tampconfig, --actions folders,
+the built-ins), backtracks and replans when a step cannot be refined, re-validates every block, and
+only then writes the task file (atomically; nothing is written on failure). Exit 0 when solved, 1 when
+no refinable plan exists within the budgets, 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ...errors import KauthpyError
+from ..options import add_json, add_models, parse_params
+
+
+def add_arguments(p) -> None:
+    p.add_argument("tampconfig", help="tampconfig file (<Config>)")
+    p.add_argument("-o", "--output", help="task file to write (default: print nothing, write nothing)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    p.add_argument("--seed", type=int, default=None, help="random seed (same seed, same task file)")
+    p.add_argument("--planner", default=None, metavar="NAME",
+                   help="task planner: fast-downward, fast-downward-opt, kauthpy-gbfs, kauthpy-astar, "
+                        "kauthpy-bfs, kairos (default: the first installed one that fits the PDDL)")
+    p.add_argument("--actions", action="append", default=[], metavar="DIR",
+                   help="a folder of action plugins, searched before actions/ beside the tampconfig (repeatable)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help='motion-planner parameter override for every motion query, e.g. '
+                        '--param "_Simplify Solution=1" (repeatable)')
+    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
+                   help="time limit of each motion query (default: the problem file's _Max Planning Time)")
+    p.add_argument("--budget", type=float, default=600.0, metavar="SECONDS",
+                   help="time budget of the whole search (default 600)")
+    p.add_argument("--replans", type=int, default=20, metavar="N",
+                   help="how many times the task planner may be called again (default 20)")
+    p.add_argument("--resolution", choices=("default", "kautham"), default="default",
+                   help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    p.add_argument("--allow-jumps", action="store_true",
+                   help="accept a motion that starts away from where the robot is while it holds an object "
+                        "(ktmpb does; a replay leaves the object where it stands); by default it fails")
+    p.add_argument("-q", "--quiet", action="store_true", help="print only the summary")
+    add_models(p)
+    add_json(p)
+
+
+def _check_args(args) -> Path | None:
+    out = Path(args.output) if args.output else None
+    if out is not None:
+        if out.exists() and not args.force:
+            raise KauthpyError(f"{out} exists; pass --force to overwrite it")
+        if not out.parent.is_dir():
+            raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+    if args.time is not None and not args.time > 0:
+        raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
+    if not args.budget > 0:
+        raise KauthpyError(f"--budget must be a positive number of seconds, found {args.budget}")
+    if args.replans < 0:
+        raise KauthpyError(f"--replans must be 0 or more, found {args.replans}")
+    return out
+
+
+def print_summary(result, out=None) -> None:
+    """The per-action table and the time split of a TampResult."""
+    out = out if out is not None else sys.stdout
+    print(f"plan ({len(result.actions)} steps, seed {result.seed}):", file=out)
+    for k, a in enumerate(result.actions, 1):
+        segs = ", ".join(f"{kind}{'(' + obj + ')' if obj else ''} {n}" for kind, n, obj in a.segments)
+        alt = f" [{a.alternative}]" if a.alternative else ""
+        print(f"  {k:2d}. {a.action:<48s} {a.motion_time:6.2f} s  {segs}{alt}  ({Path(a.plugin).name})", file=out)
+    if result.infeasible:
+        print("infeasible actions:", file=out)
+        for i in result.infeasible:
+            print(f"  {i}", file=out)
+    t = result.timings
+    print(f"time: {t.get('total', 0):.2f} s = task planning {t.get('task_planning', 0):.2f} s "
+          f"({len(result.plans)} call(s)) + motion planning {t.get('motion_planning', 0):.2f} s + validation "
+          f"{t.get('validation', 0):.2f} s + other {t.get('other', 0):.2f} s", file=out)
+    if result.validation is not None:
+        print(f"validation: {result.validation.summary()}", file=out)
+        for w in result.validation.warnings[:5]:
+            print(f"  warning: {w}", file=out)
+
+
+def run(args) -> int:
+    from ...formats.taskfile_xml import write_taskfile
+    from ...tamp.pipeline import solve_tamp
+
+    out = _check_args(args)
+    quiet = args.quiet or args.json
+    result = solve_tamp(args.tampconfig, planner=args.planner, seed=args.seed, actions_dirs=tuple(args.actions),
+                        time_budget=args.budget, replan_budget=args.replans, time_limit=args.time,
+                        models=tuple(args.models), resolution=args.resolution, allow_jumps=args.allow_jumps,
+                        params=parse_params(args.param),
+                        on_event=(lambda m: None) if quiet else (lambda m: print(m, flush=True)))
+    written = None
+    if result.solved and out is not None:
+        write_taskfile(out, result.task, force=args.force)
+        written = str(out)
+    if args.json:
+        d = result.to_dict()
+        d["output"] = written
+        print(json.dumps(d, indent=2))
+    else:
+        if not quiet:
+            print()
+        print_summary(result)
+        if written:
+            print(f"wrote: {written}")
+    sys.stdout.flush()
+    result.raise_for_status()           # exit 1 with the infeasible actions when not solved
+    return 0

@@ -1,0 +1,56 @@
+"""Replay a task file (kauthpy's or Kautham's) and check every Conf and every edge collision-free.
+
+The problem comes from --problem, or from --tampconfig (which also gives the initial object poses and
+the control files whose layouts the Conf widths are matched against). A <Transfer> attaches its object
+at its first Conf and detaches it at its last, as Kautham's GUI does, so the held object is checked
+too. Exit 0 only when every block, every edge, every junction between blocks and every attachment is
+valid; 1 when something collides or leaves its bounds; 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from ...errors import KauthpyError, NoSolutionError
+from ..options import add_json, add_models
+
+
+class InvalidTaskError(NoSolutionError):
+    """The task file replays into a collision, out of bounds, or cannot attach an object (exit 1)."""
+
+
+def add_arguments(p) -> None:
+    p.add_argument("taskfile", help="task file (<Task>) to replay")
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--problem", metavar="PROBLEM.xml", help="the Kautham problem the task file belongs to")
+    g.add_argument("--tampconfig", metavar="CFG.xml", help="the tampconfig that produced it (names the problem)")
+    p.add_argument("--resolution", choices=("default", "kautham"), default="default",
+                   help="edge resolution: kauthpy's default (finer) or Kautham's own rule")
+    add_models(p)
+    add_json(p)
+
+
+def run(args) -> int:
+    from ...tamp.replay import replay_file
+
+    report = replay_file(args.taskfile, problem=args.problem, tampconfig=args.tampconfig,
+                         models=tuple(args.models), resolution=args.resolution)
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2))
+    else:
+        for b in report.blocks:
+            held = f" {', '.join(b.objects)}" if b.objects else ""
+            status = "ok" if b.errors == 0 else f"{b.errors} invalid"
+            print(f"block {b.index + 1:3d}  {b.kind + held:<28s} {b.confs:5d} Confs  {b.samples:6d} checked  {status}")
+        for w in report.warnings:
+            print(f"warning: {w}")
+        for e in report.errors:
+            print(f"error: {e}", file=sys.stderr)
+        print(report.summary())
+    sys.stdout.flush()
+    if not report.ok:
+        first = report.errors[0]
+        more = f" (and {len(report.errors) - 1} more)" if len(report.errors) > 1 else ""
+        raise InvalidTaskError(f"{args.taskfile}: {first}{more}")
+    return 0

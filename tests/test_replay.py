@@ -1,0 +1,148 @@
+"""`kauthpy validate` / kauthpy.tamp.replay: what solve writes passes, corrupted task files do not.
+
+Also Kautham's own Tiago warehouse task file (read from /work/shared when it is there): its verdict
+at kauthpy's resolution and at Kautham's is asserted as found, so a change shows up.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kauthpy.cli.main import main
+from kauthpy.formats.taskfile_xml import Segment, TaskFile, read_taskfile, write_taskfile
+from kauthpy.tamp.pipeline import solve_tamp
+from kauthpy.tamp.replay import replay_file
+
+ROOT = Path(__file__).resolve().parents[1]
+BLOCK = ROOT / "tests" / "data" / "tamp_block"
+CFG = BLOCK / "tampconfig_block.xml"
+WAREHOUSE = Path("/work/shared/kautham-demos/demos/OMPL_geo_demos/Tiago_warehouse")
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("solve") / "taskfile_block.xml"
+    assert main(["solve", str(CFG), "-o", str(out), "--seed", "7", "--planner", "kauthpy-astar", "-q"]) == 0
+    return out
+
+
+def blocks(path: Path) -> list[Segment]:
+    return list(read_taskfile(path).segments)
+
+
+def rewrite(src: Path, dst: Path, segments) -> Path:
+    task = read_taskfile(src)
+    write_taskfile(dst, TaskFile(task.name, task.initial_state, tuple(segments)))
+    return dst
+
+
+def test_validate_accepts_what_solve_writes(written, capsys):
+    assert main(["validate", str(written), "--tampconfig", str(CFG)]) == 0
+    out = capsys.readouterr().out
+    assert "valid: 8 blocks" in out and "Transfer block2" in out
+    assert main(["validate", str(written), "--problem", str(BLOCK / "block.xml")]) == 0
+
+
+def test_a_conf_moved_into_an_obstacle_is_rejected(written, tmp_path, capsys):
+    segs = blocks(written)
+    first = segs[0]
+    rows = [list(r) for r in first.confs]
+    k = len(rows) // 2
+    rows[k][0], rows[k][1] = 0.5, 0.6                   # the base inside the table
+    segs[0] = Segment("Transit", tuple(map(tuple, rows)))
+    bad = rewrite(written, tmp_path / "bad.xml", segs)
+    assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 1
+    err = capsys.readouterr().err
+    assert "block 1, edge" in err and "collision: picker/base touches table/cabinet (robot-obstacle)" in err
+    report = replay_file(bad, tampconfig=CFG)
+    assert not report.ok and report.blocks[0].errors > 0 and all(b.errors == 0 for b in report.blocks[1:])
+    assert all(e.block == 0 and k - 1 <= e.index <= k for e in report.errors if e.index is not None)
+
+
+def test_a_transfer_whose_held_object_hits_the_table_is_rejected(written, tmp_path, capsys):
+    segs = blocks(written)
+    # block 7 brings block2 over the table (approach_section T1), block 8 opens the hand (place)
+    assert (segs[6].kind, segs[6].objects, segs[7].kind) == ("Transfer", ("block2",), "Transfer")
+    lift = 7                                             # lift joint: the first joint after the 7 base numbers
+
+    def lowered(seg, start):
+        rows = [list(r) for r in seg.confs]
+        for r in rows[start:]:
+            r[lift] -= 0.01                              # 1 cm lower: the block (3 mm above) sinks, the arm not
+        return Segment(seg.kind, tuple(map(tuple, rows)), seg.objects, seg.robot, seg.link)
+
+    segs[6] = lowered(segs[6], len(segs[6].confs) - 1)
+    segs[7] = lowered(segs[7], 0)
+    bad = rewrite(written, tmp_path / "sunk.xml", segs)
+    assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 1
+    err = capsys.readouterr().err
+    assert "block2/block touches table/cabinet (attached)" in err
+    report = replay_file(bad, tampconfig=CFG)
+    assert [b.errors > 0 for b in report.blocks] == [False] * 6 + [True, True]
+    # the same motions as Transits (nothing held) are fine: it is the held object that collides
+    loose = [Segment("Transit", s.confs) for s in segs]
+    assert replay_file(rewrite(written, tmp_path / "loose.xml", loose), tampconfig=CFG).ok
+
+
+def test_a_transfer_attaches_where_the_object_stands_and_not_in_contact(written, tmp_path):
+    segs = blocks(written)
+    # carrying block1 (on SHELF_A) from HOME: attached where it stands, it rides along, far from the hand
+    far = Segment("Transfer", segs[0].confs, ("block1",), 0, 2)
+    report = replay_file(rewrite(written, tmp_path / "far.xml", [far]), tampconfig=CFG)
+    assert report.ok
+    moved = np.asarray(report.final_poses["block1"][:3]) - (3.7, 0.6, 0.633)
+    assert np.allclose(moved, (1.8, -1.4, 0.0), atol=1e-9)            # by the base's displacement
+    # the arm at S2 pushed 2.5 cm further: its tip is 5 mm inside block2, which then cannot be attached
+    reach = 8
+    row = list(segs[2].confs[-1])
+    row[reach] += 0.025
+    touching = Segment("Transfer", (tuple(row),), ("block2",), 0, 2)
+    report = replay_file(rewrite(written, tmp_path / "touch.xml", [touching]), tampconfig=CFG)
+    assert [e.kind for e in report.errors][:1] == ["attach"]
+    assert "touches robot 'picker'" in report.errors[0].message
+
+
+def test_shape_errors_and_jumps(written, tmp_path):
+    segs = blocks(written)
+    short = Segment("Transit", tuple(r[:-1] for r in segs[0].confs))
+    report = replay_file(rewrite(written, tmp_path / "short.xml", [short]), tampconfig=CFG)
+    assert not report.ok and report.errors[0].kind == "shape" and "9 numbers" in report.errors[0].message
+    jumpy = [segs[0], segs[2]]                          # HOME -> SHELF_A, then the arm at SHELF_B
+    report = replay_file(rewrite(written, tmp_path / "jump.xml", jumpy), tampconfig=CFG)
+    assert [w.kind for w in report.warnings] == ["jump"] and "jumps by 2.2" in report.warnings[0].message
+
+
+def test_bad_input_to_validate(tmp_path, capsys):
+    assert main(["validate", str(tmp_path / "none.xml"), "--problem", str(BLOCK / "block.xml")]) == 2
+    assert "task file not found" in capsys.readouterr().err
+    (tmp_path / "t.xml").write_text("<Task><Transit><Conf>1 2 x</Conf></Transit></Task>")
+    assert main(["validate", str(tmp_path / "t.xml"), "--problem", str(BLOCK / "block.xml")]) == 2
+    assert "expected a number, found 'x'" in capsys.readouterr().err
+
+
+# --------------------------------------------------------------------------- Kautham's own task file
+
+@pytest.mark.skipif(not (WAREHOUSE / "taskfile_tampconfig_warehouse_can.xml").is_file(),
+                    reason="Kautham's Tiago warehouse demo is not in /work/shared")
+def test_kautham_warehouse_task_file_replays():
+    task, cfg = WAREHOUSE / "taskfile_tampconfig_warehouse_can.xml", WAREHOUSE / "tampconfig_warehouse_can.xml"
+    report = replay_file(task, tampconfig=cfg)
+    print(report.summary())
+    for i in report.issues:
+        print(f"{i.level}: {i}")
+    assert [(b.kind, b.confs, b.width) for b in report.blocks] == [("Transit", 55, 24), ("Transit", 40, 24),
+                                                                     ("Transit", 50, 24)]
+    # float32 rows: the base z sits 7e-10 under its limit and quaternions are 3e-7 off unit length
+    assert any(w.kind == "bounds" for w in report.warnings)
+    # ktmpb does not join its blocks: the arm jumps 1.35 rad into the pick, 2.46 out of it
+    assert [round(float(w.message.split("jumps by ")[1].split()[0]), 2) for w in report.warnings
+            if w.kind == "jump"] == [1.35, 2.46]
+    # verdict at kauthpy's resolution: one grazing self-contact inside the arm block (base_link vs
+    # gripper_link, 0.2 mm) and the straight jump out of the pick passes through the robot's own base
+    kinds = sorted((e.block, e.kind) for e in report.errors)
+    assert kinds == [(1, "collision"), (2, "junction")], [str(e) for e in report.errors]
+    coarse = replay_file(task, tampconfig=cfg, resolution="kautham")
+    assert [(e.block, e.kind) for e in coarse.errors] == [(2, "junction")]     # Kautham's own edges pass
