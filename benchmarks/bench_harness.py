@@ -123,9 +123,10 @@ def section(rows: list[dict], command: str, load: tuple[float, float, float]) ->
                      f"{r['speedup']:.2f}x{DISTURBED if max(r[1]['others'], r[2]['others']) > 0.15 else ''} | "
                      f"{100 * r[1]['others']:.0f}% / {100 * r[2]['others']:.0f}% |")
     if any(max(r[1]["others"], r[2]["others"]) > 0.15 for r in rows):
-        lines += ["", f"{DISTURBED.strip()} other processes took more than 15% of the machine during that "
-                  "measurement, so its speed-up is a floor, not the harness's figure (rerun with "
-                  "`--quiet-wait 600` on a quieter machine)."]
+        lines += ["", f"{DISTURBED.strip()} other processes took more than 15% of the machine during one of "
+                  "the two measurements, so this speed-up is not the harness's own: too high when the "
+                  "`--jobs 1` run was the disturbed one, too low otherwise. Rerun with `--quiet-wait 600` "
+                  "on a quieter machine."]
     lines.append("")
     return "\n".join(lines) + "\n"
 

@@ -10,7 +10,7 @@
     <pddldomain name="pddl/robot_bartender.pddl"/>
     <pddlproblem name="pddl/deliver_drink.pddl"/>
     <kautham name="bar.xml"/>
-    <directory name="/problems/bar/"/>   <!-- leading "/": the folder of that name in the repository tree -->
+    <directory name="/problems/bar/"/>   <!-- leading "/": that folder of the repository tree -->
     <graspit name=""/>
   </Problemfiles>
   <States>
@@ -1102,13 +1102,14 @@
       <GoalControls>1</GoalControls>
       <Graspcontrols>0</Graspcontrols>
     </Place>
-    <!-- Prepare_drink: the arm on the glass's side (left for PREP-SECTION1, right for PREP-SECTION2)
-         goes retracted -> bottle (InitControls -> GoalControls, arm set <ArmCont> = <Cont>), closes
-         its gripper on the bottle (<HandCont>: HandInitControls 1 open -> HandGoalControls 0
-         closed), attaches <Obj> to <Link>, carries it upright beside the glass (GlassPosition),
-         tilts it 110 deg over the glass (PourControls: the wrist turns) and back (GlassPosition),
-         puts it back on its spot (GoalControls), opens the gripper, detaches the bottle and
-         retracts (InitControls); all arm vectors are in <ArmCont>, the hand ones in <HandCont> -->
+    <!-- Prepare_drink: the arm on the glass's side (left for PREP-SECTION1, right for
+         PREP-SECTION2) goes retracted -> bottle (InitControls -> GoalControls, arm set
+         <ArmCont> = <Cont>), closes its gripper on the bottle (<HandCont>: HandInitControls 1
+         open -> HandGoalControls 0 closed), attaches <Obj> to <Link>, carries it upright beside
+         the glass (GlassPosition), tilts it 110 deg over the glass (PourControls: wrist 3 turns)
+         and back (GlassPosition), puts it back on its spot (GoalControls), opens the gripper,
+         detaches the bottle and retracts (InitControls); arm vectors are in <ArmCont>, hand
+         vectors in <HandCont> -->
     <Prepare_drink robot="MADAR" glass="GLASS1" section="PREP-SECTION1">
       <Rob>0</Rob>
       <Obj>bottle</Obj>

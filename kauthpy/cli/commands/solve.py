@@ -19,7 +19,7 @@ from ..options import add_json, add_models, parse_params
 
 def add_arguments(p) -> None:
     p.add_argument("tampconfig", help="tampconfig file (<Config>)")
-    p.add_argument("-o", "--output", help="task file to write (default: print nothing, write nothing)")
+    p.add_argument("-o", "--output", help="task file to write (without it: solve and report, write nothing)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
     p.add_argument("--seed", type=int, default=None, help="random seed (same seed, same task file)")
     p.add_argument("--planner", default=None, metavar="NAME",

@@ -662,9 +662,10 @@ def tampconfig_text(kin: Kin, res: dict, pddl_problem: str, what: str) -> str:
             o += ["    <!-- Prepare_drink: the arm on the glass's side (left for PREP-SECTION1, right for",
                   "         PREP-SECTION2) goes retracted -> bottle (InitControls -> GoalControls, arm set",
                   "         <ArmCont> = <Cont>), closes its gripper on the bottle (<HandCont>: HandInitControls 1",
-                  "         open -> HandGoalControls 0 closed), attaches <Obj> to <Link>, carries it upright beside",
-                  f"         the glass (GlassPosition), tilts it {round(math.degrees(POUR_TILT))} deg over the glass "
-                  "(PourControls: wrist 3 turns)",
+                  "         open -> HandGoalControls 0 closed), attaches <Obj> to <Link>, carries it upright "
+                  "beside",
+                  f"         the glass (GlassPosition), tilts it {round(math.degrees(POUR_TILT))} deg over the "
+                  "glass (PourControls: wrist 3 turns)",
                   "         and back (GlassPosition), puts it back on its spot (GoalControls), opens the gripper,",
                   "         detaches the bottle and retracts (InitControls); arm vectors are in <ArmCont>, hand",
                   "         vectors in <HandCont> -->"]
