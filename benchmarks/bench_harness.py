@@ -27,6 +27,8 @@ sys.path.insert(0, str(ROOT))
 
 from kauthpy.bench.runner import cpu_model, plan_benchmark, run_benchmark  # noqa: E402
 
+from docsection import machine, write_section  # noqa: E402  (sibling module)
+
 SHARED = ROOT.parent / "shared"
 SPASSAGE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Cube-sPassage_R2"
 DOCS = ROOT / "docs" / "benchmarks.md"
@@ -131,13 +133,6 @@ def section(rows: list[dict], command: str, load: tuple[float, float, float]) ->
     return "\n".join(lines) + "\n"
 
 
-def write_section(text: str) -> None:
-    """Replace (or append) only the harness section of docs/benchmarks.md."""
-    DOCS.parent.mkdir(parents=True, exist_ok=True)
-    old = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n\n"
-    pat = re.compile(rf"^{re.escape(HEADING)}\n.*?(?=^## |\Z)", re.S | re.M)
-    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
-    DOCS.write_text(new)
 
 
 def main(argv=None) -> int:
@@ -164,7 +159,7 @@ def main(argv=None) -> int:
     text = section(rows, command, load)
     print(text)
     if not args.no_docs:
-        write_section(text)
+        write_section(HEADING, text)
         print(f"wrote the '{HEADING}' section of {DOCS}")
     return 0
 

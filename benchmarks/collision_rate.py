@@ -37,6 +37,8 @@ sys.path.insert(0, str(ROOT))
 from kauthpy.collision.pybullet_world import PybulletWorld  # noqa: E402
 from kauthpy.model.problem import load_problem  # noqa: E402
 
+from docsection import machine, write_section  # noqa: E402  (sibling module)
+
 SHARED = ROOT.parent / "shared"
 DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
 MODELS = SHARED / "kautham-demos" / "demos" / "models"
@@ -49,20 +51,6 @@ OTHERS = ("coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml",
           "chess/OMPL_RRTconnect_chess_ur3_gripper_2.xml")
 
 
-def machine() -> str:
-    """'model name, N CPUs' from lscpu (or os.cpu_count)."""
-    model, cpus = "unknown CPU", os.cpu_count()
-    try:
-        out = subprocess.run(["lscpu"], capture_output=True, text=True, timeout=10).stdout
-        for line in out.splitlines():
-            key, _, value = line.partition(":")
-            if key.strip() == "Model name":
-                model = value.strip()
-            elif key.strip() == "CPU(s)":
-                cpus = value.strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return f"{model}, {cpus} CPUs"
 
 
 def workloads(problem, n: int, seed: int = 1) -> dict[str, np.ndarray]:
@@ -215,13 +203,6 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
     return "\n".join(lines) + "\n"
 
 
-def write_section(text: str) -> None:
-    """Replace (or append) only the collision section of docs/benchmarks.md."""
-    DOCS.parent.mkdir(parents=True, exist_ok=True)
-    old = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n\n"
-    pat = re.compile(rf"^{re.escape(HEADING)}\n.*?(?=^## |\Z)", re.S | re.M)
-    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
-    DOCS.write_text(new)
 
 
 def main(argv=None) -> int:
@@ -244,7 +225,7 @@ def main(argv=None) -> int:
     text = section(main_row, others, command, args.states, args.repeat)
     print(text)
     if not args.no_docs:
-        write_section(text)
+        write_section(HEADING, text)
     return 0
 
 

@@ -30,26 +30,14 @@ import tempfile
 import time
 from pathlib import Path
 
+from docsection import machine, write_section  # noqa: E402  (sibling module)
+
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## TAMP: bartender"
 TARGET_TOTAL, TARGET_TASK = 10.0, 1.0
 
 
-def machine() -> str:
-    """'model name, N CPUs, Python x.y.z' from lscpu (or os.cpu_count)."""
-    model, cpus = platform.processor() or "unknown CPU", os.cpu_count()
-    try:
-        out = subprocess.run(["lscpu"], capture_output=True, text=True, timeout=10).stdout
-        for line in out.splitlines():
-            key, _, value = line.partition(":")
-            if key.strip() == "Model name":
-                model = value.strip()
-            elif key.strip() == "CPU(s)":
-                cpus = value.strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return f"{model}, {cpus} CPUs, Python {platform.python_version()}"
 
 
 def kauthpy(*args: str) -> list[str]:
@@ -146,7 +134,7 @@ def section(series: list[tuple[list[str], list[dict]]], command: str, config: Pa
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
-def write_section(text: str, heading: str = HEADING) -> None:
+def write_section(HEADING, text: str, heading: str = HEADING) -> None:
     """Replace (or append) only this section of docs/benchmarks.md."""
     old = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n\n"
     pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
@@ -188,7 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     print()
     print(text)
     if not args.no_docs:
-        write_section(text, args.heading)
+        write_section(HEADING, text, args.heading)
     return 0
 
 

@@ -1,0 +1,36 @@
+"""Shared by the benchmark scripts: the machine's description and docs/benchmarks.md sections."""
+
+from __future__ import annotations
+
+import os
+import platform
+import re
+import subprocess
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
+
+
+def machine() -> str:
+    """'model name, N CPUs, Python x.y.z' from lscpu (or os.cpu_count)."""
+    model, cpus = platform.processor() or "unknown CPU", os.cpu_count()
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, timeout=10).stdout
+        for line in out.splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "Model name":
+                model = value.strip()
+            elif key.strip() == "CPU(s)":
+                cpus = value.strip()
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return f"{model}, {cpus} CPUs, Python {platform.python_version()}"
+
+
+def write_section(heading: str, text: str, docs: Path = DOCS) -> None:
+    """Replace (or append) only the section called `heading` of docs/benchmarks.md."""
+    docs.parent.mkdir(parents=True, exist_ok=True)
+    old = docs.read_text() if docs.exists() else "# Benchmarks\n\n"
+    pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
+    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
+    docs.write_text(new)
