@@ -1,6 +1,7 @@
 """Motion planning solve time against Kautham's own C++ on its demo problems.
 
-    python benchmarks/motion_solve.py [--runs N] [--per-run-process] [--extra] [--no-docs]
+    python benchmarks/motion_solve.py [--runs N] [--per-run-process] [--extra [--extra-runs M]]
+                                      [--baseline TREE] [--only TEXT] [--resolution R] [--no-docs]
 
 For each benchmark problem (the four of docs/kautham-baseline.md, plus LazyRRT on the s-passage,
 which Kautham fails 20/20) and each edge resolution ("kautham": Kautham's own 1 % rule; "default":
@@ -10,6 +11,9 @@ fresh worker process of its own, seeding every run afresh as solve() does; --per
 one process per run instead (as Kautham was measured).  The time is MotionResult.solve_time, the
 planner's own solve call (no loading, no simplification), as Kautham's figures are OMPL's
 SimpleSetup::solve time.  --extra adds the corpus problems that used to miss their own time limit.
+--baseline TREE (an older source tree, e.g. `git archive cfec917 | tar -x -C TREE`) runs that code
+on the same seeds, alternating with this one run by run, and adds a before/now table with the share
+of bit-identical paths.
 
 Prints a Markdown table (solved count, median / min / max solve time, Kautham's median and the
 ratio, collision checks and µs per check) with the machine and the command, and writes the section
@@ -22,7 +26,6 @@ import argparse
 import hashlib
 import json
 import os
-import re
 import statistics
 import subprocess
 import sys
@@ -32,9 +35,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 TREE_ENV = "MOTION_SOLVE_TREE"    # a --baseline worker imports kauthpy from this tree instead
 sys.path.insert(0, os.environ.get(TREE_ENV) or str(ROOT))
+sys.path.insert(1, str(Path(__file__).resolve().parent))
+
+from docsection import machine, write_section  # noqa: E402
 
 DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
-DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Motion planning: solve time vs Kautham"
 RESOLUTIONS = ("kautham", "default")
 
@@ -162,22 +167,6 @@ def run_problem(problem_file: str, resolution: str, seeds: list[int], per_run_pr
 # driver
 
 
-def machine() -> str:
-    """'model name, N CPUs' from lscpu (or os.cpu_count)."""
-    model, cpus = "unknown CPU", os.cpu_count()
-    try:
-        out = subprocess.run(["lscpu"], capture_output=True, text=True, timeout=10).stdout
-        for line in out.splitlines():
-            key, _, value = line.partition(":")
-            if key.strip() == "Model name":
-                model = value.strip()
-            elif key.strip() == "CPU(s)":
-                cpus = value.strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return f"{model}, {cpus} CPUs"
-
-
 def summarize(rows: list[dict], kautham: float | None) -> dict:
     times = [r["solve_time"] for r in rows]
     solved = [r for r in rows if r["solved"]]
@@ -227,17 +216,6 @@ def baseline_table(results: dict, base: dict, same: dict, problems: dict) -> lis
                          f"{b['median']:.3f} → {s['median']:.3f} | {b['median'] / s['median']:.2f}× | "
                          f"{b['us_per_check']:.0f} → {s['us_per_check']:.0f} | {same[(f, res)]} |")
     return lines
-
-
-def write_docs(section: str) -> None:
-    text = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n"
-    pattern = re.compile(rf"^{re.escape(HEADING)}\n.*?(?=^## |\Z)", re.S | re.M)
-    block = section.rstrip() + "\n\n"
-    if pattern.search(text):
-        text = pattern.sub(lambda _: block, text)
-    else:
-        text = text.rstrip() + "\n\n" + block
-    DOCS.write_text(text.rstrip() + "\n")
 
 
 def main(argv=None) -> int:
@@ -305,12 +283,16 @@ def main(argv=None) -> int:
     if base:
         lines += ["", f"Before and now on the same seeds, the two alternating run by run in the same time window "
                       f"(before: the tree `{args.baseline}`). Identical paths: solved runs of both whose raw "
-                      f"solution path is bit for bit the same.", ""] + baseline_table(results, base, same, problems)
+                      f"solution path is bit for bit the same (RRT* and PRM stop on the clock, so their "
+                      f"paths depend on the machine's speed). The older code counted every state of each "
+                      f"batch of 4, 8, 16 edge states it asked for, the newer one the states OMPL's "
+                      f"validator tests, so µs / check before is a lower bound.", ""]
+        lines += baseline_table(results, base, same, problems)
     section = "\n".join(lines)
     print()
     print(section)
     if not args.no_docs:
-        write_docs(section)
+        write_section(HEADING, section.rstrip() + "\n")
     return 0
 
 

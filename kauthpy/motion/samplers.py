@@ -84,6 +84,8 @@ class UniformStream:
         return self._buf[self._head:self._head + n]
 
     def __getattr__(self, name):
+        if name.startswith("_") or name == "rng":     # not set yet (copy, unpickling): no recursion
+            raise AttributeError(name)
         return getattr(self.rng, name)
 
 
