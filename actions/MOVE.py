@@ -2,7 +2,10 @@
 one Transit, or a Transfer when the robot holds an object.
 
 Where the motion starts: the current configuration expressed in <Cont> when that control set can reach
-it (so the path does not jump), else <InitControls> (ktmpb's rule), else the current controls.
+it (so the path does not jump), else a bridge to <InitControls>, else <InitControls> (ktmpb's rule, a
+jump), else the current controls. A robot that holds an object does not jump: when <Cont> fixes its arm
+or hand in a posture it cannot reach with the object (Tiago's base set closes the fingers through the
+can), the base moves with <Cont>'s controls and the arm and hand kept as they are (_common.begin_carrying).
 A tampconfig entry for it (Kautham's ktmpb layout; the reverse move is served by the same entry):
 
     <Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB">

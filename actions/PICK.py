@@ -19,6 +19,13 @@ Two entry layouts, one alternative per grasp:
   <Pose> read as axis-angle like <Initial>); the pick is a Transit from the region home to the grasp,
   the attachment, and a Transfer back to the region home with the hand kept as it grasped (the controls
   that do not move <Link>, e.g. the fingers, keep the grasp's values).
+  Why <Pose> is axis-angle although its comment says "quaternions qx qy qz qw": the warehouse <Pose>
+  repeats <Initial>'s numbers `... 1 0 0 0`, identity as axis-angle. Read as a w-last quaternion they
+  turn the can upside down (180° about x) and put every lateral grasp 0.109 m *below* the can's origin,
+  at z 0.671, inside the table (top at 0.765): the gripper touches the table in every IK solution. Read
+  as axis-angle, the tool frame is 0.109 m above the can's base at its side, pointing at it, and the
+  open fingers clear it (lateralgrasp1 and 2 solve; lateralgrasp3 is out of the arm's reach).
+  <Grasptransf> is w-last (its MATLAB comment builds it as [t, q.v, q.s]).
 
 When the robot's configuration cannot be expressed in <Cont>, a bridge motion in the control file the
 robot is in brings it to <InitControls> (or <Regioncontrols>) first; see _common.begin.

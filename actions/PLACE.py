@@ -17,15 +17,20 @@ Two entry layouts:
   the region, and the placement is <Pose> (tried first) or a sample of <Poseregion> (x and y uniform in
   xmin xmax ymin ymax, at z, orientation as axis-angle; <Samples> of them, 8 by default, the
   alternatives), raised by <Clearance> metres (default 0.003: an object resting exactly on a surface
-  touches it, which is a collision for a held object). The hand pose follows from the grasp the object was picked with; inverse kinematics
-  gives the arm; the place is a Transfer from the region home to the placement, the detachment, and a
-  Transit back to the region home.
+  touches it, which is a collision for a held object). The hand pose follows from the grasp the object was
+  picked with; inverse kinematics gives the arm; the place is a Transfer from the region home to the
+  placement, the detachment, and a Transit back to the region home. An object whose collision geometry
+  is the same at any turn about its own z axis (a can: cylinders and spheres on that axis) may be put
+  down at any such turn: each placement tries the orientation given, the turn the object has in the hand
+  now, then the other 11 turns of 30° (a quick look at every turn first), so the arm need not twist the hand to match
+  an orientation the object cannot show.
 """
 
 import numpy as np
 
-from kauthpy.builtin_actions._common import begin, keep_hand, pose7, require, robot_of, solve_ik, where
-from kauthpy.model.se3 import axis_angle_quat, pose_to_matrix
+from kauthpy.builtin_actions._common import (axisymmetric, begin, keep_hand, pose7, require, robot_of, solve_ik,
+                                             where)
+from kauthpy.model.se3 import axis_angle_quat, axis_rotation, pose_to_matrix
 from kauthpy.tamp.protocol import Action, ActionResult, Issue, Segment, WorldChange
 
 
@@ -103,7 +108,8 @@ def refine(ctx):
                                        [WorldChange.detach(obj)], alternative=alt, message=note)
         return
     region = entry.region_controls
-    for label, place in placements(ctx):
+    symmetric = axisymmetric(ctx, obj)
+    for label, given in placements(ctx):
         init, bridge, note = begin(ctx, control_file, region, robot)
         if init is None:
             yield ActionResult.error(str(entry.error(note)))
@@ -114,7 +120,15 @@ def refine(ctx):
             yield ActionResult.error(f"{ctx.action}: the motion service does not know how {obj} is held, so a "
                                      "placement cannot be turned into a hand pose")
             return
-        goal = solve_ik(ctx, robot, link, place @ np.linalg.inv(rel), init, control_file)
+        goal, place = None, given
+        turns = _turns(ctx, given, robot, link, init, rel) if symmetric else [given]
+        for restarts in ((2, None) if len(turns) > 1 else (None,)):    # a quick look at every turn first
+            for place in turns:
+                goal = solve_ik(ctx, robot, link, place @ np.linalg.inv(rel), init, control_file, restarts)
+                if goal is not None:
+                    break
+            if goal is not None:
+                break
         if goal is None:
             yield ActionResult.no_motion(f"{ctx.action}: {label}: no collision-free inverse kinematics"
                                          f"{_why(ctx)}", alternative=label)
@@ -130,6 +144,25 @@ def refine(ctx):
             continue
         yield ActionResult.refined([*bridge, Segment.transfer(down, obj, robot, link), Segment.transit(back)],
                                    [WorldChange.detach(obj, pose7(place))], alternative=label, message=note)
+
+
+TURNS = 12             # turns about its z axis tried for an object that looks the same at any of them
+
+
+def _turns(ctx, place, robot, link, init, rel):
+    """`place` as given, then turned about the object's own z axis as the object is turned in the hand now,
+    then the other TURNS - 1 even turns, nearest first: for an object that looks the same at any turn (a
+    can), the placement may take the turn the arm reaches."""
+    now = ctx.motion.link_pose(robot, link, init) @ rel
+    m = place[:3, :3].T @ now[:3, :3]
+    held = float(np.arctan2(m[1, 0] - m[0, 1], m[0, 0] + m[1, 1]))
+    even = sorted((2 * np.pi * k / TURNS for k in range(1, TURNS)), key=lambda a: abs(np.angle(np.exp(1j * a))))
+    out = [place]
+    for theta in [held, *even]:
+        turned = place.copy()
+        turned[:3, :3] = place[:3, :3] @ axis_rotation(np.array([0.0, 0.0, 1.0]), theta)
+        out.append(turned)
+    return out
 
 
 def _why(ctx) -> str:

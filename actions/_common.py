@@ -72,10 +72,16 @@ def begin(ctx, control_file, init=None, robot: int = 0):
     4. else the current controls when `control_file` is the current one.
     controls is None (with the reason as the note) when there is no start at all.
     """
+    c, segments, note, _ = _begin(ctx, control_file, init, robot)
+    return c, segments, note
+
+
+def _begin(ctx, control_file, init, robot):
+    """begin's (controls, segments, note), and whether the start is a jump (rule 3)."""
     at = getattr(ctx.motion, "controls_at", None)
     c = at(control_file) if at is not None else None
     if c is not None:
-        return tuple(c), [], ""
+        return tuple(c), [], "", False
     why = ""
     if init is not None and hasattr(ctx.motion, "at") and hasattr(ctx.motion, "state_of"):
         here_cf, here = ctx.motion.at
@@ -90,12 +96,35 @@ def begin(ctx, control_file, init=None, robot: int = 0):
                     seg, err = held_segment(ctx, motion, robot)
                     if seg is not None:
                         return tuple(init), [seg], (f"bridge: moved in {Path(here_cf).name} to where "
-                                                    f"{Path(str(control_file)).name} starts")
+                                                    f"{Path(str(control_file)).name} starts"), False
                     why = err
                 else:
                     why = f"no bridge motion in {Path(here_cf).name}: {motion.message}"
     c, note = start(ctx, control_file, init)
-    return c, [], "; ".join(n for n in (note, why) if n)
+    jumped = c is not None and init is not None and c == tuple(init) and bool(note)
+    return c, [], "; ".join(n for n in (note, why) if n), jumped
+
+
+def begin_carrying(ctx, control_file, init=None, robot: int = 0):
+    """(control file, controls, segments, note): begin, for a motion that may carry what `robot` holds.
+
+    When begin would jump while the robot holds an object (the control set fixes the arm or the hand in
+    a posture the robot cannot reach with it: a base control set whose hand would close through the
+    object), the motion runs instead in `control_file`'s controls with every joint that set does not
+    control held where it is now (the service's posture_kept), so the object is carried without a jump.
+    """
+    c, segments, note, jumped = _begin(ctx, control_file, init, robot)
+    held = [o for o, (r, _) in ctx.world.attachments.items() if r == robot]
+    kept = getattr(ctx.motion, "posture_kept", None)
+    if (c is None or jumped) and held and kept is not None:
+        name = kept(control_file)
+        here = ctx.motion.controls_at(name) if name is not None else None
+        if here is not None:
+            why = f" ({note})" if note else ""
+            return name, tuple(here), [], (f"carrying {', '.join(sorted(held))}: the controls of "
+                                           f"{Path(str(control_file)).name} with the arm and hand kept where "
+                                           f"they are{why}")
+    return control_file, c, segments, note
 
 
 def held_segment(ctx, motion, robot: int):
@@ -125,9 +154,8 @@ def refine_between(ctx, what: str):
     if problems:
         yield ActionResult.error(f"{problems[0]} ({what} needs <Cont> and <GoalControls>)")
         return
-    control_file = ctx.control_file()
     robot = robot_of(entry)
-    init, bridge, note = begin(ctx, control_file, entry.init_controls, robot)
+    control_file, init, bridge, note = begin_carrying(ctx, ctx.control_file(), entry.init_controls, robot)
     if init is None:
         yield ActionResult.error(str(entry.error(note)))
         return
@@ -167,11 +195,13 @@ def pose7(m):
     return tuple(float(v) for v in np.concatenate([m[:3, 3], axis_angle_from_quat(matrix_to_quat(m[:3, :3]))]))
 
 
-def solve_ik(ctx, robot, link, target, start_controls, control_file):
-    """IK in `control_file` through the motion service, from `start_controls` when the service takes a start."""
+def solve_ik(ctx, robot, link, target, start_controls, control_file, restarts=None):
+    """IK in `control_file` through the motion service, from `start_controls` (and with that many random
+    `restarts`) when the service takes them."""
     ctx.motion.set_control_file(control_file)          # the service's state does not survive a yield
+    extra = {} if restarts is None else {"restarts": restarts}
     try:
-        return ctx.motion.ik(robot, link, pose7(target), start=start_controls)
+        return ctx.motion.ik(robot, link, pose7(target), start=start_controls, **extra)
     except TypeError:
         return ctx.motion.ik(robot, link, pose7(target))
 
@@ -183,3 +213,21 @@ def keep_hand(ctx, robot, link, target, hand_from):
         return tuple(target)
     mask = moves(robot, link, hand_from)
     return tuple(t if m else h for t, h, m in zip(target, hand_from, mask))
+
+
+def axisymmetric(ctx, obj: str) -> bool:
+    """True when the object's collision geometry is the same at any turn about its own z axis (cylinders
+    and spheres centred on that axis, as a can's), so a placement may take any such turn."""
+    problem = getattr(ctx.motion, "problem", None)
+    body = problem.obstacle(obj) if problem is not None else None
+    if body is None or len(body.model.links) != 1:
+        return False
+    shapes = body.model.links[0].collision or body.model.links[0].visual
+    z = np.array([0.0, 0.0, 1.0])
+    for g in shapes:
+        if g.kind not in ("cylinder", "sphere"):
+            return False
+        o = np.asarray(g.origin, float)
+        if np.linalg.norm(o[:2, 3]) > 1e-9 or (g.kind == "cylinder" and np.linalg.norm(o[:3, :3] @ z - z) > 1e-9):
+            return False
+    return bool(shapes)

@@ -233,6 +233,7 @@ class KauthpyMotionService:
         self.pool = pool or WorldPool(problem)
         self.calls: list[CallRecord] = []
         self._cache: dict[tuple, ControlSet] = {}
+        self._derived: dict[str, ControlSet] = {}          # posture_kept() control sets, by name
         self._control_file: str | None = problem.robot_controls.file
         self._controls: np.ndarray | None = None
         self._poses: dict[str, np.ndarray] = {}          # free objects at the step start
@@ -243,6 +244,7 @@ class KauthpyMotionService:
         self._at: tuple[str | None, Controls | None] = (None, None)  # ... as (control file, controls)
         self.edge_resolutions: dict[tuple, dict] = {}     # last Conf row → the planner's edge resolution
         self.ik_failure = ""                              # why the last ik() returned None
+        self.ik_error = (math.nan, math.nan)              # (metres, radians) of the last ik() answer
 
     # ------------------------------------------------------------------ control files
 
@@ -258,6 +260,9 @@ class KauthpyMotionService:
 
     def controls_for(self, path: str | Path) -> ControlSet:
         """The control set of a file over this problem's robots (cached)."""
+        derived = self._derived.get(str(path))
+        if derived is not None:
+            return derived
         p = self.problem.search.require(str(path), file=str(self.problem.file), line=None, element="Controls",
                                         what="robot control file")
         prev = tuple(self.problem.robot_controls.se3)
@@ -275,6 +280,40 @@ class KauthpyMotionService:
             self.problem.robot_controls = cs
             self._controls = None
         self._control_file = str(cs.file) if cs.file else str(path)
+
+    def posture_kept(self, control_file: str | Path) -> str | None:
+        """Name of a control set serving `control_file`'s controls with every joint it does not control held
+        where the robots are now (instead of at the file's offsets); None when nothing would change.
+
+        This is how a robot that carries an object moves in a control set that otherwise fixes its arm and
+        hand in another posture (a base control set whose hand would close through the held object). The
+        name works as a control file for this service (plan, set_control_file, controls_at, ...); Kautham
+        has no such file, and task files do not name control files, so nothing is written for it.
+        """
+        if self._state is None:
+            return None
+        cs = self.controls_for(control_file)
+        states = robot_states(self.problem, *self._state)
+        offsets = [o.copy() for o in cs.offsets]
+        changed = False
+        for bi, (body, K) in enumerate(zip(cs.bodies, cs.K)):
+            joints = states[bi][1]
+            span = body.upper - body.lower
+            for j in range(body.dof):
+                if not body.movable[j] or span[j] == 0.0 or np.any(K[6 + j] != 0.0):
+                    continue
+                p = float(np.clip((joints[j] - body.lower[j]) / span[j], 0.0, 1.0))
+                if abs(p - offsets[bi][6 + j]) > 1e-12:
+                    offsets[bi][6 + j] = p
+                    changed = True
+        if not changed:
+            return None
+        for name, d in self._derived.items():
+            if d.K is cs.K and all(np.array_equal(a, b) for a, b in zip(d.offsets, offsets)):
+                return name
+        name = f"{cs.file or control_file} (posture kept {len(self._derived) + 1})"
+        self._derived[name] = ControlSet(cs.names, cs.bodies, cs.K, offsets, list(cs.se3), name)
+        return name
 
     # ------------------------------------------------------------------ scene
 
@@ -566,62 +605,44 @@ class KauthpyMotionService:
             return None if ob is None else pose_to_matrix(ob.home)
         return pose_to_matrix(p)
 
-    def ik(self, robot: int, link: int, pose, *, start: Sequence[float] | None = None, restarts: int = 8,
-           tol_pos: float = 1e-3, tol_rot: float = 5e-3, collision_free: bool = True,
+    def ik(self, robot: int, link: int, pose, *, start: Sequence[float] | None = None, restarts: int = 12,
+           tol_pos: float = 1e-4, tol_rot: float = 1e-3, collision_free: bool = True,
            rng: np.random.Generator | None = None) -> Controls | None:
         """Controls (current control file) that put `link` of `robot` at `pose`, or None.
 
-        pose: 7 numbers x y z ax ay az θ (axis-angle, as the protocol's poses) or a 4x4 matrix. Damped
-        least squares in control space (so any control mapping, coupled or with a fixed base, is handled),
-        controls kept in [0, 1], restarted from random values of the controls that move the link; each
-        answer is verified by forward kinematics (within tol_pos metres and tol_rot radians) and, with
-        collision_free, by is_valid. The controls that do not move the link (a hand) keep their start
-        values, unless that collides: then fully open (1), closed (0) and a few random values are tried.
+        pose: 7 numbers x y z ax ay az θ (axis-angle, as the protocol's poses) or a 4x4 matrix. Solved in
+        control space by kauthpy.model.ik (damped least squares on our forward kinematics, so any control
+        mapping, coupled or with a fixed base, is handled and the joints stay within their soft limits),
+        restarted from random values of the controls that move the link; each answer is verified by forward
+        kinematics (within tol_pos metres and tol_rot radians) and, with collision_free, by is_valid. The
+        controls that do not move the link (a hand) keep their start values, unless that collides: then
+        fully open (1), closed (0) and a few random values are tried.
         """
+        from ..model import ik as kin_ik
+
         target = pose_matrix(pose)
         rc = self.problem.robot_controls
         flags = self.flags
         rng = rng if rng is not None else np.random.default_rng(
             np.random.SeedSequence([self.seed, len(self.calls), 7919]))
-
-        def frame(c):
-            return link_frame(self.problem, flags, rc.conf(c), robot, link)
-
-        kin = _Kinematics(self.problem, rc, flags, robot, link)
-
+        try:
+            kin = kin_ik.LinkKinematics(rc, robot, link)
+        except ValueError as exc:
+            raise QueryError(str(exc)) from None
         if start is not None:
             base = rc.check(start)
         elif self._controls is not None:
             base = self._controls.copy()
         else:
             base = np.full(rc.size, 0.5)
-        # the controls that move the link: only they are searched, the others (a hand) keep their values
-        f0 = frame(base)
-        moves = np.zeros(rc.size, dtype=bool)
-        for k in range(rc.size):
-            d = base.copy()
-            d[k] = d[k] + 1e-4 if d[k] <= 0.5 else d[k] - 1e-4
-            moves[k] = float(np.max(np.abs(frame(d) - f0))) > 1e-9
-        starts = [base.copy()]
-        mid = base.copy()
-        mid[moves] = 0.5
-        starts.append(mid)
-        while len(starts) < restarts + 2:
-            c = base.copy()
-            c[moves] = rng.uniform(0.0, 1.0, int(moves.sum()))
-            starts.append(c)
+        moves = kin.moving_controls(base)       # only these are searched; the others (a hand) keep their values
+        starts = kin_ik.restarts(base, moves, rng, restarts)
         free = ~moves
         hands = [None]                      # the other controls: as given, then fully open/closed, then random
         if free.any():
             hands += [1.0, 0.0] + [rng.uniform(0.0, 1.0, int(free.sum())) for _ in range(4)]
         converged, collided = 0, ""
-        for c0 in starts:
-            c = _dls(kin, target, np.clip(np.asarray(c0, float), 0.0, 1.0))
-            if c is None:
-                continue
-            dp, dr = _pose_error(frame(c), target)
-            if dp > tol_pos or dr > tol_rot:
-                continue
+        for c in kin_ik.solutions(kin, target, starts, tol_pos=tol_pos, tol_rot=tol_rot, free=moves):
             converged += 1
             for h in hands:
                 cand = c.copy()
@@ -635,6 +656,7 @@ class KauthpyMotionService:
                         collided = describe_collision(self.pool.get(flags), rc.conf(cand))
                     continue
                 self.ik_failure = ""
+                self.ik_error = kin_ik.pose_error(kin.frame(cand), target)
                 return tuple(float(v) for v in cand)
         self.ik_failure = (f"every solution collides (first: {collided})" if converged else
                            f"the pose is out of reach ({len(starts)} starts did not converge)")
@@ -662,119 +684,6 @@ class KauthpyMotionService:
 def pose_to_matrix_from(t: np.ndarray) -> np.ndarray:
     """x y z qx qy qz qw of a 4x4 transform."""
     return np.concatenate([t[:3, 3], matrix_to_quat(t[:3, :3])])
-
-
-def _rot_vec(r: np.ndarray) -> np.ndarray:
-    """Rotation vector (axis × angle) of a 3x3 rotation."""
-    c = max(-1.0, min(1.0, (np.trace(r) - 1.0) / 2.0))
-    angle = math.acos(c)
-    if angle < 1e-9:
-        return np.zeros(3)
-    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
-    s = math.sin(angle)
-    if s < 1e-6:                                  # close to pi: use the diagonal
-        axis = np.sqrt(np.maximum((np.diag(r) + 1.0) / 2.0, 0.0))
-        k = int(np.argmax(axis))
-        axis[(k + 1) % 3] = math.copysign(axis[(k + 1) % 3], r[k, (k + 1) % 3] + r[(k + 1) % 3, k])
-        axis[(k + 2) % 3] = math.copysign(axis[(k + 2) % 3], r[k, (k + 2) % 3] + r[(k + 2) % 3, k])
-        return axis / np.linalg.norm(axis) * angle
-    return w / (2.0 * s) * angle
-
-
-def _pose_error(cur: np.ndarray, target: np.ndarray) -> tuple[float, float]:
-    return (float(np.linalg.norm(target[:3, 3] - cur[:3, 3])),
-            float(np.linalg.norm(_rot_vec(target[:3, :3] @ cur[:3, :3].T))))
-
-
-def _err6(cur: np.ndarray, target: np.ndarray, rot_weight: float = 0.3) -> np.ndarray:
-    return np.concatenate([target[:3, 3] - cur[:3, 3], rot_weight * _rot_vec(target[:3, :3] @ cur[:3, :3].T)])
-
-
-class _Kinematics:
-    """A link's world frame and its Jacobian with respect to the controls of a control set.
-
-    The Jacobian is J_row · d(row)/d(controls): d(row)/d(controls) by finite differences of the cheap
-    control-to-Conf map (it holds the control matrix, the offsets and the clamping at the joint limits),
-    J_row geometrically from one forward-kinematics pass for the joints on the link's chain, and by
-    finite differences for the robot's base numbers when the controls move the base.
-    """
-
-    def __init__(self, problem: Problem, rc: ControlSet, flags: Flags, robot: int, link: int, h: float = 1e-6):
-        self.problem, self.rc, self.flags, self.robot, self.link, self.h = problem, rc, flags, robot, link, h
-        body = problem.robots[robot]
-        self.model = body.model
-        start = sum(7 * bool(f) + b.dof for b, f in zip(problem.robots[:robot], flags[:robot]))
-        self.base_cols = list(range(start, start + 7)) if flags[robot] else []
-        self.joint0 = start + 7 * bool(flags[robot])
-        chain, k = [], link
-        while k > 0:
-            chain.append(k)
-            k = self.model.links[k].parent
-        self.chain = [k for k in chain if self.model.links[k].movable]
-
-    def frames(self, row: np.ndarray) -> list[np.ndarray]:
-        base, joints = robot_states(self.problem, self.flags, row)[self.robot]
-        return self.model.link_transforms(pose_to_matrix(base), joints)
-
-    def __call__(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(4x4 frame of the link, 6 x p Jacobian of [position; rotation vector] in the world frame)."""
-        rc, h = self.rc, self.h
-        row = rc.conf(c)
-        frames = self.frames(row)
-        cur = frames[self.link]
-        D = np.empty((row.size, c.size))
-        for k in range(c.size):
-            d = c.copy()
-            step = h if d[k] + h <= 1.0 else -h
-            d[k] += step
-            D[:, k] = (rc.conf(d) - row) / step
-        Jr = np.zeros((6, row.size))
-        p = cur[:3, 3]
-        for k in self.chain:
-            lk = self.model.links[k]
-            axis = frames[k][:3, :3] @ lk.axis
-            col = self.joint0 + k - 1
-            if lk.rotational:
-                Jr[:3, col] = np.cross(axis, p - frames[k][:3, 3])
-                Jr[3:, col] = axis
-            else:
-                Jr[:3, col] = axis
-        for col in self.base_cols:
-            if np.any(D[col] != 0.0):
-                d = row.copy()
-                d[col] += 1e-7
-                f = self.frames(d)[self.link]
-                Jr[:3, col] = (f[:3, 3] - p) / 1e-7
-                Jr[3:, col] = _rot_vec(f[:3, :3] @ cur[:3, :3].T) / 1e-7
-        return cur, Jr @ D
-
-
-def _dls(kin, target: np.ndarray, c: np.ndarray, iters: int = 150, damping: float = 0.05,
-         rot_weight: float = 0.3) -> np.ndarray | None:
-    """Damped least squares from controls c toward the target frame; None when it stalls far away."""
-    W = np.diag([1.0, 1.0, 1.0, rot_weight, rot_weight, rot_weight])
-    best, best_err, since = c.copy(), math.inf, 0
-    for _ in range(iters):
-        cur, J = kin(c)
-        e = _err6(cur, target, rot_weight)
-        norm = float(np.linalg.norm(e))
-        if norm < best_err * (1 - 1e-3):
-            best, best_err, since = c.copy(), norm, 0
-        else:
-            since += 1
-            if since >= 12:                   # stalled (a joint limit, an unreachable pose)
-                break
-        if norm < 1e-5:
-            return c
-        J = W @ J
-        lam = damping * min(1.0, norm)
-        dc = J.T @ np.linalg.solve(J @ J.T + lam * lam * np.eye(6), e)
-        limit = 0.2
-        m = float(np.max(np.abs(dc))) if dc.size else 0.0
-        if m > limit:
-            dc *= limit / m
-        c = np.clip(c + dc, 0.0, 1.0)
-    return best if best_err < 1e-3 else None
 
 
 __all__ = ["CallRecord", "KauthpyMotionService", "WorldPool", "axis_angle_pose", "conf_width", "flags_of",
