@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import fcntl
 import os
 import platform
 import re
 import subprocess
 from pathlib import Path
+
+from kauthpy.fileio import atomic_write_text
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
 
@@ -30,7 +33,10 @@ def machine() -> str:
 def write_section(heading: str, text: str, docs: Path = DOCS) -> None:
     """Replace (or append) only the section called `heading` of docs/benchmarks.md."""
     docs.parent.mkdir(parents=True, exist_ok=True)
-    old = docs.read_text() if docs.exists() else "# Benchmarks\n\n"
-    pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
-    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
-    docs.write_text(new)
+    # one writer at a time (several benchmark scripts may finish together), then an atomic replace
+    with open(docs.with_suffix(".md.lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        old = docs.read_text() if docs.exists() else "# Benchmarks\n\n"
+        pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
+        new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
+        atomic_write_text(docs, new, force=True)

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- kauthpy's bartender benchmark studies (seed §4.3; problems/bar/benchmark_move.xml): the scene of bar.xml,
-     the query of the Move (tampconfigs/bartender.xml, MADAR HOME -> SHELF): the base controls x, y, yaw of
-     madar_base.cntr (x = 0.5 + 5 c, y = 0.5 + 4 c, yaw = 2 pi c; both arms retracted).
+     a Move of the base from HOME to TABLE1-EAST, the far (east) side of customer table 1, where the straight
+     motion is blocked by the table: the base controls x, y, yaw of madar_base.cntr (x = 0.5 + 5 c,
+     y = 0.5 + 4 c, yaw = 2 pi c; both arms retracted).
      Planner: omplPRM with the seed's fixed parameters; the benchmark file sweeps the rest. -->
 <Problem name="bar_bench_move_prm">
   <Robot robot="models/robots/madar_like.urdf" scale="1.0">
@@ -78,9 +79,10 @@
     </Parameters>
     <Queries>
       <Query>
-        <!-- HOME (2.6, 2.3, yaw 0) to SHELF (1.5, 4.07, yaw pi/2) -->
+        <!-- HOME (2.6, 2.3, yaw 0) to TABLE1-EAST (5.06, 1.2, yaw pi): facing table1 from the east, the base's
+             front 0.16 m from its edge at x 4.6 (TABLE1 serves it from the west, 0.14 m) -->
         <Init>0.42 0.45 0</Init>
-        <Goal>0.2 0.8925 0.25</Goal>
+        <Goal>0.912 0.175 0.5</Goal>
       </Query>
     </Queries>
   </Planner>
