@@ -142,6 +142,61 @@ def profile(world: PybulletWorld, rows: np.ndarray) -> list[tuple[str, float]]:
     return sorted(((k, v / total) for k, v in shares.items()), key=lambda kv: -kv[1])
 
 
+class _Recorder:
+    """Stands in for the pybullet module: records what every call returns, then replays the record."""
+
+    def __init__(self, real):
+        self.log: list = []
+        for name in dir(real):
+            attr = getattr(real, name)
+            if name.startswith("_") or not callable(attr):
+                continue
+            setattr(self, name, self._recording(attr))
+
+    def _recording(self, fn):
+        log = self.log
+
+        def call(*args, **kwargs):
+            out = fn(*args, **kwargs)
+            log.append(out)
+            return out
+        return call
+
+    def replay(self) -> None:
+        """From now on every call returns the next recorded answer (one cheap call each)."""
+        answers = iter(self.log)
+
+        def call(*args, **kwargs):
+            return next(answers)
+        for name in list(vars(self)):
+            if name != "log":
+                setattr(self, name, call)
+
+
+def python_cost(problem, rows: np.ndarray, cache: Path) -> float:
+    """µs of Python per is_valid: the same checks replayed with every pybullet call answered from a record."""
+    values = rows.tolist()
+    with PybulletWorld(problem, cache_dir=cache) as world:
+        real = world._p
+        rec = world._p = _Recorder(real)
+        state = (list(world._hot), world._hot_rate, world._seen)
+        t_miss, t_pass = world._t_miss, world._t_pass   # hot pairs always first: the same calls both times
+        for r in values:
+            world._t_miss, world._t_pass = 0.0, 1.0
+            world.is_valid(r)
+        world._hot[:], world._hot_rate, world._seen = state[0], state[1], state[2]
+        world._t_miss, world._t_pass = 0.0, 1.0
+        rec.replay()
+        t0 = time.perf_counter()
+        for r in values:
+            world._t_miss, world._t_pass = 0.0, 1.0
+            world.is_valid(r)
+        spent = time.perf_counter() - t0
+        world._p = real
+        world._t_miss, world._t_pass = t_miss, t_pass
+    return 1e6 * spent / len(values)
+
+
 def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) -> dict:
     problem = load_problem(DEMOS / problem_name, models=(MODELS,))
     loads = workloads(problem, n)
@@ -165,6 +220,7 @@ def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) ->
                     out.setdefault("mismatch", []).append(f"{name} / {load}: {d} verdicts differ")
         out["profile"] = profile(world, loads["random"])
         cold.close()
+    out["python_us"] = python_cost(problem, loads["random"], cache)
     return out
 
 
@@ -187,12 +243,19 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
               "", "Where the hot path's time goes (cProfile, random states, own time):", "",
               "| function | share |", "|---|---|"]
     lines += [f"| {k} | {v:.0%} |" for k, v in main["profile"][:6]]
-    lines += ["", "cProfile inflates the Python share; with the pybullet calls stubbed out the Python "
-              "around them costs about 5 µs a check. A deep penetration is what costs: Bullet runs EPA "
-              "for every penetrating convex–triangle and convex–convex pair, in `performCollisionDetection` "
-              "as in the fresh `getClosestPoints` that re-tests the last colliding link pairs first "
-              "(`hot_pairs`, 2 by default). A collision-free state is one `resetJointStatesMultiDof` "
-              "(~7 µs), one detection pass (~15 µs) and an empty contact list."]
+    lines += ["", f"cProfile inflates the Python share: replayed with every pybullet call answered from a "
+              f"record, the Python of a check (Conf row to joint values, the reset call's arguments, reading "
+              f"the contact list) costs {main['python_us']:.1f} µs of the "
+              f"{1e6 / main['rates'][('kauthpy', 'random')]:.0f} µs a random check takes; the rest is pybullet. "
+              "A deep penetration is what costs: Bullet runs EPA for every penetrating convex–triangle and "
+              "convex–convex pair, in `performCollisionDetection` as in the fresh `getClosestPoints` that "
+              "re-tests the last colliding link pairs first (`hot_pairs`, 2 by default, queried first only "
+              "while their recent hit rate times a detection pass's cost beats their misses' cost). A "
+              "collision-free state is one `resetJointStatesMultiDof` (~7 µs), one detection pass (~15 µs) "
+              "and an empty contact list. Bullet's persistent contact manifolds keep points from earlier "
+              "states (a point that moved along its normal is never dropped), so a reported point decides "
+              "alone only when it is deep and new, i.e. its position on the static obstacle was not reported "
+              "by the previous pass; the others get a fresh query (tests/test_collision_stale.py)."]
     if others:
         lines += ["", "Other corpus problems (kauthpy; random / edges; share collision-free):", "",
                   "| problem | random [checks/s] | edges [checks/s] | free (random) |", "|---|---|---|---|"]

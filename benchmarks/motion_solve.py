@@ -62,18 +62,21 @@ EXTRA = {
 
 
 NOTES = [
-    "Where the time goes (cProfile and wall-clock splits of single solves): for the one-link robots "
-    "(the s-passage cube, the Ele_hole piece) about half of a solve is pybullet (one "
-    "`resetBasePositionAndOrientation`, the fresh `getClosestPoints` queries of the last colliding "
-    "pairs and of every obstacle pair, one detection pass) and half the Python planner loop (nearest "
-    "neighbour over all tree rows in numpy, sampling, steering, the motion checker); for the arms the "
-    "collision test dominates: a TX90 link is one convex hull of 300-1,200 vertices and a penetrating "
-    "state runs EPA against the column triangles (about 0.4 ms for a colliding state, 0.1 ms for a free "
-    "one). Kautham's FCL answers a boolean mesh-mesh query on bounding-volume trees and its planner "
-    "loop is C++. Edges are decided by `first_invalid`: the end state alone on the single-state path "
-    "(whose recently-colliding pairs catch most invalid ends), then the interior states in OMPL's "
-    "order, 4 per detection pass on copies of the robots in a second pybullet client for robots of at "
-    "most 12 links.",
+    "Backends (the `backend` column, MotionResult.backend): `ompl-reduced` is OMPL's C++ RRT / "
+    "RRTConnect on the exact reduced space of an axis-separable affine control map "
+    "(kauthpy/motion/native.py: one RealVector leaf per R3 / R^n part of the full space, each control "
+    "scaled so that distances, Range steps and interpolation equal the full space's; uniform sampling "
+    "of its box is Kautham's control-set sampler), with states and edges still decided by kauthpy's "
+    "MotionChecker on full conf rows through a Python MotionValidator; `kauthpy` is the Python port "
+    "(problems whose map is not separable, e.g. the TX90's base, and planners without a C++ "
+    "counterpart in the wheel, e.g. LazyRRT). Validated: solved runs whose final path passed "
+    "kauthpy.motion.validate at the planner's resolution.",
+    "Where the time goes: a collision check is pybullet's detection pass, its contact list and the "
+    "fresh `getClosestPoints` queries of pairs it cannot trust (about 20-35 µs for the s-passage "
+    "cube, 30-70 µs for the UR5), plus 15-25 µs of Python per check (the validity callback, the conf "
+    "row of a reduced state, the motion checker) and a few µs of OMPL's C++. Kautham's FCL answers a "
+    "boolean mesh-mesh query on bounding-volume trees without penetration depths, and its validity "
+    "test is C++.",
 ]
 
 
@@ -89,6 +92,10 @@ def worker(problem_file: str, resolution: str) -> None:
     from kauthpy.model.problem import load_problem
     from kauthpy.motion.planner import solve
     from kauthpy.planning import motion_problem, planner_params
+    try:
+        from kauthpy.motion.validate import validate_path
+    except ImportError:                       # a baseline tree without it
+        validate_path = None
 
     import kauthpy
 
@@ -103,7 +110,10 @@ def worker(problem_file: str, resolution: str) -> None:
         seed = int(line)
         r = solve(mp, name, params, seed=seed, resolution=resolution)
         raw = r.raw_path if r.solved and r.raw_path is not None else None
+        # the independent re-validation planning.plan runs (outside the timed solve)
+        valid = (not validate_path(mp, r.path, r.edge_resolution)) if r.solved and validate_path else None
         print(json.dumps({"seed": seed, "status": r.status.name, "solved": bool(r.solved),
+                          "backend": getattr(r, "backend", ""), "validated": valid,
                           "solve_time": r.solve_time, "checks": r.collision_checks, "states": r.num_states,
                           "limit": float(r.params["_Max Planning Time"]),
                           "digest": hashlib.sha1(raw.tobytes()).hexdigest()[:12] if raw is not None else None}),
@@ -172,7 +182,10 @@ def summarize(rows: list[dict], kautham: float | None) -> dict:
     solved = [r for r in rows if r["solved"]]
     checks = sum(r["checks"] for r in rows)
     med = statistics.median(times) if times else float("nan")
+    backends = sorted({r.get("backend") or "?" for r in rows})
     return {"runs": len(rows), "solved": len(solved), "median": med, "min": min(times), "max": max(times),
+            "backend": ", ".join(backends),
+            "validated": sum(1 for r in solved if r.get("validated")),
             "within": sum(1 for r in solved if r["solve_time"] <= r["limit"]),
             "limit": rows[0]["limit"] if rows else float("nan"),
             "ratio": med / kautham if kautham else None,
@@ -187,9 +200,9 @@ def identical(rows: list[dict], base: list[dict]) -> str:
 
 
 def table(results: dict, problems: dict) -> list[str]:
-    lines = ["| problem | resolution | solved | solve time median / min / max [s] | Kautham median [s] | ratio | "
-             "checks (median) | µs / check |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| problem | resolution | backend | solved (validated) | solve time median / min / max [s] | "
+             "Kautham median [s] | ratio | checks (median) | µs / check |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for f, (label, kt, ksolved) in problems.items():
         for res in RESOLUTIONS:
             s = results.get((f, res))
@@ -197,7 +210,8 @@ def table(results: dict, problems: dict) -> list[str]:
                 continue
             kcell = f"{kt:.4f} ({ksolved})" if kt is not None else f"— ({ksolved})"
             ratio = f"{s['ratio']:.1f}×" if s["ratio"] is not None else "—"
-            lines.append(f"| {label} (`{f.split('/')[-1]}`) | {res} | {s['solved']}/{s['runs']} | "
+            lines.append(f"| {label} (`{f.split('/')[-1]}`) | {res} | {s['backend']} | {s['solved']}/{s['runs']} "
+                         f"({s['validated']}) | "
                          f"{s['median']:.3f} / {s['min']:.3f} / {s['max']:.3f} | {kcell} | {ratio} | "
                          f"{s['checks_median']:.0f} | {s['us_per_check']:.0f} |")
     return lines

@@ -2,7 +2,8 @@
 
     python benchmarks/tamp_bartender.py [--config tampconfigs/bartender.xml] [--seeds 10] [--first 1]
                                         [--planner NAME] [--no-docs] [--validate]
-                                        [--variant "_Simplify Solution=0" ...]
+                                        [--variant "_Simplify Solution=0" ...] [--success 20]
+                                        [--extra tampconfigs/bartender_two_drinks.xml --extra-seeds 5]
 
 Each seed runs `kauthpy solve CONFIG -o TMP --seed S --json -q` in a fresh process (so the time
 includes starting Python and importing kauthpy, as a user sees it); the wall time is the end-to-end
@@ -11,8 +12,10 @@ motion query), validation (the final re-validation of every block) and the rest 
 building the collision worlds, inverse kinematics, plugin bookkeeping, process start). With
 --validate each written task file is also checked by a separate `kauthpy validate`. Each --variant
 runs the same seeds again with that motion-planner parameter override (`kauthpy solve --param`) and
-adds its own table. Prints Markdown with the machine and the command, and writes the section
-"## TAMP: bartender" of docs/benchmarks.md (only that section).
+adds its own table. --success N counts the seeds first..first+N-1 that deliver (solved, and accepted
+by `kauthpy validate` with --validate), reusing the timed runs (a seed repeats exactly). --extra runs
+another tampconfig over --extra-seeds seeds and adds its table. Prints Markdown with the machine and
+the command, and writes the section "## TAMP: bartender" of docs/benchmarks.md (only that section).
 """
 
 from __future__ import annotations
@@ -20,8 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import re
 import shlex
 import statistics
 import subprocess
@@ -95,7 +96,26 @@ def table(rows: list[dict]) -> list[str]:
     return lines
 
 
-def summary(rows: list[dict], label: str) -> list[str]:
+def delivered(r: dict) -> bool:
+    """Solved, and not rejected by `kauthpy validate`."""
+    return bool(r["solved"]) and r.get("valid") is not False
+
+
+def success(rows: list[dict], label: str) -> list[str]:
+    """How many seeds delivered, the failures named."""
+    ok = [r for r in rows if delivered(r)]
+    bad = [r for r in rows if not delivered(r)]
+    times = ", ".join(f"{r['seed']}: {r['wall']:.1f}" for r in rows)
+    line = (f"{label}: {len(ok)} of {len(rows)} seeds (seeds {rows[0]['seed']}–{rows[-1]['seed']}) delivered a "
+            f"task file" + (" that `kauthpy validate` accepted" if any(r.get("valid") is not None for r in rows)
+                            else "") + " (target: 19 of 20).")
+    if bad:
+        line += " Not delivered: " + "; ".join(f"seed {r['seed']} ({r.get('error') or 'validate rejected'})"
+                                              for r in bad) + "."
+    return [line, "", f"End-to-end time per seed [s]: {times}.", ""]
+
+
+def summary(rows: list[dict], label: str, targets: bool = True) -> list[str]:
     """The verdict and the medians of one series, then its table."""
     solved = [r for r in rows if r["solved"]]
     med = {k: median(solved, k) for k in ("wall", "task", "motion", "validation")}
@@ -106,15 +126,21 @@ def summary(rows: list[dict], label: str) -> list[str]:
                 "task files" if valid else "") + ".", "",
              f"Median over the solved seeds: **{med['wall']:.2f} s** end to end; task planning "
              f"{med['task']:.2f} s, motion planning {med['motion']:.2f} s, validation {med['validation']:.2f} s, "
-             f"other {other:.2f} s (medians of each part, so they need not add up). Targets: end to end under "
-             f"{TARGET_TOTAL:g} s ({'met' if med['wall'] < TARGET_TOTAL else 'NOT met'}), task planning under "
-             f"{TARGET_TASK:g} s ({'met' if med['task'] < TARGET_TASK else 'NOT met'}).", ""]
+             f"other {other:.2f} s (medians of each part, so they need not add up)."
+             + (f" Targets: end to end under {TARGET_TOTAL:g} s ({'met' if med['wall'] < TARGET_TOTAL else 'NOT met'}), "
+                f"task planning under {TARGET_TASK:g} s ({'met' if med['task'] < TARGET_TASK else 'NOT met'})."
+                if targets else ""), ""]
     return lines + table(rows) + [""]
 
 
-def section(series: list[tuple[list[str], list[dict]]], command: str, config: Path, heading: str = HEADING) -> str:
+def rel(path: Path) -> Path:
+    return path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
+
+
+def section(series: list[tuple[list[str], list[dict]]], command: str, config: Path, heading: str = HEADING,
+            runs: list[dict] | None = None, extra: tuple[Path, list[dict]] | None = None) -> str:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    name = config.relative_to(ROOT) if config.is_relative_to(ROOT) else config
+    name = rel(config)
     lines = [heading, "",
              f"Measured by `{command}` on {machine()} (load average before the run {load:.2f}; the machine "
              "is shared).", "",
@@ -131,15 +157,21 @@ def section(series: list[tuple[list[str], list[dict]]], command: str, config: Pa
         else:
             label = "As configured (the problem file's planner parameters)"
         lines += summary(rows, label)
+        if not params and runs:
+            lines += success(runs, "Success")
+    if extra is not None:
+        lines += [f"### `{rel(extra[0])}`", ""] + summary(extra[1], "As configured", targets=False)
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
-def write_section(HEADING, text: str, heading: str = HEADING) -> None:
-    """Replace (or append) only this section of docs/benchmarks.md."""
-    old = DOCS.read_text() if DOCS.exists() else "# Benchmarks\n\n"
-    pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
-    new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
-    DOCS.write_text(new)
+def run_series(config: Path, seeds: range, args, tmp: Path, params: list[str], label: str) -> list[dict]:
+    rows = []
+    for seed in seeds:
+        r = run_seed(config, seed, args.planner, args.validate, tmp, params)
+        rows.append(r)
+        print(f"{label}: seed {seed}: {'solved' if r['solved'] else 'NOT solved'} in {r['wall']:.2f} s"
+              + (f" ({r.get('error')})" if r.get("error") else ""), flush=True)
+    return rows
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -153,6 +185,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="motion-planner parameter override passed to kauthpy solve (repeatable)")
     ap.add_argument("--variant", action="append", default=[], metavar="KEY=VALUE",
                     help="also run the seeds with this override and add a table (repeatable)")
+    ap.add_argument("--success", type=int, default=0, metavar="N",
+                    help="also count the seeds first..first+N-1 that deliver (the timed runs are reused)")
+    ap.add_argument("--extra", default=None, metavar="CONFIG", help="also time another tampconfig")
+    ap.add_argument("--extra-seeds", type=int, default=5, help="seeds of --extra (default 5)")
     ap.add_argument("--heading", default=HEADING, help=f"the docs section to write (default {HEADING!r})")
     ap.add_argument("--no-docs", action="store_true", help="do not write docs/benchmarks.md")
     args = ap.parse_args(argv)
@@ -161,22 +197,27 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {config} not found", file=sys.stderr)
         return 2
     command = "python benchmarks/tamp_bartender.py " + " ".join(shlex.quote(a) for a in (argv or sys.argv[1:]))
-    series = []
+    extra_cfg = Path(args.extra).resolve() if args.extra else None
+    if extra_cfg is not None and not extra_cfg.is_file():
+        print(f"error: {extra_cfg} not found", file=sys.stderr)
+        return 2
+    series, runs, extra = [], None, None
     with tempfile.TemporaryDirectory() as tmp:
         for params in [list(args.param)] + [list(args.param) + [v] for v in args.variant]:
-            rows = []
-            for seed in range(args.first, args.first + args.seeds):
-                r = run_seed(config, seed, args.planner, args.validate, Path(tmp), params)
-                rows.append(r)
-                print(f"{' '.join(params) or 'as configured'}: seed {seed}: "
-                      f"{'solved' if r['solved'] else 'NOT solved'} in {r['wall']:.2f} s"
-                      + (f" ({r.get('error')})" if r.get("error") else ""), flush=True)
+            rows = run_series(config, range(args.first, args.first + args.seeds), args, Path(tmp), params,
+                              " ".join(params) or "as configured")
             series.append((params, rows))
-    text = section(series, command.strip(), config, args.heading)
+            if not runs and args.success:
+                more = range(args.first + args.seeds, args.first + args.success)
+                runs = (rows + run_series(config, more, args, Path(tmp), params, "success"))[:args.success]
+        if extra_cfg is not None:
+            extra = (extra_cfg, run_series(extra_cfg, range(args.first, args.first + args.extra_seeds), args,
+                                           Path(tmp), list(args.param), extra_cfg.name))
+    text = section(series, command.strip(), config, args.heading, runs, extra)
     print()
     print(text)
     if not args.no_docs:
-        write_section(HEADING, text, args.heading)
+        write_section(args.heading, text)
     return 0
 
 

@@ -13,9 +13,10 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
 * one state costs `resetBasePositionAndOrientation` + `resetJointStatesMultiDof` per robot, one
   `performCollisionDetection` and one `getContactPoints`. A contact counts when its distance plus
   the margins is ≤ `touch` (default 0: touching is a collision, as in FCL). Bullet keeps contact
-  points from earlier states (persistent manifolds), so a reported point decides alone only when
-  it is more than TRUST past the limit; other reported pairs are re-tested by a fresh
-  `getClosestPoints`, and the last colliding pairs are re-tested first (HOT_PAIRS);
+  points from earlier states (persistent manifolds; a point that moved along its normal is never
+  dropped, and grows deeper: e.g. a finger that passed through a glass wall), so a reported point
+  only names a pair: every reported pair that is not clear by a margin is decided by a fresh
+  `getClosestPoints`, deepest first, and the last colliding pairs are re-tested first (HOT_PAIRS);
 * link pairs Kautham checks but no joint can move apart are decided once, at build time;
 * `is_valid_batch` / `first_invalid` (the motion checker's edge test) decide `batch_slots` states
   per detection pass on a second DIRECT client that holds the obstacles and that many copies of
@@ -27,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from time import perf_counter
 from pathlib import Path
 from typing import Sequence
 
@@ -42,8 +44,9 @@ from .bullet import quiet_pybullet
 
 MARGIN = 0.001      # Bullet's margin around convex pieces (pybullet cannot change it on multibody links)
 BREAKING = 1e-5     # contactBreakingThreshold: contacts reported, and AABB padding, beyond the margins
-TRUST = 1e-4        # a reported point this far past the contact limit is a collision without a re-check
 HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
+HOT_DECAY = 1 / 16  # weight of the newest check in the hot pairs' running hit rate and timings
+TRUST = 1e-4        # a new point this far past the contact limit on an obstacle pair decides alone
 BATCH_SLOTS = 4     # states one detection pass of is_valid_batch decides (copies of every robot)
 BATCH_MAX_LINKS = 12  # batch passes only pay off for light robots (see PybulletWorld.batch_slots)
 _PARK = 1.0e4       # where unused copies wait, far from everything and from each other
@@ -88,6 +91,8 @@ class _Attached:
     link: int
     relative: np.ndarray            # link → obstacle transform, frozen when attached
     body: int                       # the moving convex stand-in of the obstacle (-1: no collision)
+    offset: tuple = ()              # the same transform on pybullet's link frame: (position, quaternion)
+    row: list | None = None         # the Conf row of the last move, until the exact pose is computed
 
 
 class PybulletWorld:
@@ -104,6 +109,9 @@ class PybulletWorld:
         self.touch = float(touch)
         self.checks = 0
         self.hot_pairs = HOT_PAIRS
+        self._hot_rate = 1.0                              # recent share of checks a hot pair decided
+        self._t_miss = 0.0                                # seconds the hot queries take when all miss
+        self._t_pass = 1.0                                # seconds of a detection pass and its points
         self._hulls = HullCache(cache_dir, decompose)
         self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
         self._margin: dict[int, float] = {}
@@ -112,6 +120,7 @@ class PybulletWorld:
         self._robots: list[_Robot] = []
         self._attached: dict[str, _Attached] = {}
         self._hot: list[tuple] = []                       # (a, b, link a, link b, limit), newest first
+        self._seen: dict | None = None                    # obstacle-pair points of the last detection pass
         self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
         self._batch: _BatchWorld | None = None            # the second client of is_valid_batch
         # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
@@ -266,6 +275,7 @@ class PybulletWorld:
         self._now = now
         self._plan = [(r.body, r.se3, r.start, r.joints, r.columns) for r in self._robots]
         self._hot.clear()
+        self._seen = None
         self._controls = controls
 
     def _split(self, values) -> list[tuple[list, list]]:
@@ -372,17 +382,33 @@ class PybulletWorld:
         s += 7 * rob.se3
         return rob.model.link_transforms(base, np.asarray(values[s:s + rob.model.dof], float))
 
+    def _pyb_link_frame(self, rob: _Robot, link: int) -> tuple:
+        """(position, quaternion) of a robot link as pybullet places it now."""
+        p, cid = self._p, self._cid
+        if link == 0:
+            return p.getBasePositionAndOrientation(rob.body, physicsClientId=cid)
+        st = p.getLinkState(rob.body, rob.pyb(link), computeForwardKinematics=True, physicsClientId=cid)
+        return st[4], st[5]
+
     def _move_attached(self, values) -> None:
-        frames: dict[int, list[np.ndarray]] = {}
+        # The collision stand-in rides on the link as pybullet places it (the link's own geometry),
+        # one C++ forward-kinematics call per check; the obstacle's recorded pose (kauthpy's forward
+        # kinematics, as Kautham's) is computed only when asked for (`_exact_pose`).
+        p, cid = self._p, self._cid
         for att in self._attached.values():
-            if att.robot not in frames:
-                frames[att.robot] = self._link_frames(self._robots[att.robot], values)
-            t = frames[att.robot][att.link] @ att.relative
-            q = matrix_to_quat(t[:3, :3])
-            self._obstacles[att.obstacle].pose = np.concatenate([t[:3, 3], q])
+            att.row = values
             if att.body >= 0:
-                self._p.resetBasePositionAndOrientation(att.body, t[:3, 3].tolist(), q.tolist(),
-                                                        physicsClientId=self._cid)
+                pos, orn = self._pyb_link_frame(self._robots[att.robot], att.link)
+                pos, orn = p.multiplyTransforms(pos, orn, *att.offset)
+                p.resetBasePositionAndOrientation(att.body, pos, orn, physicsClientId=cid)
+
+    def _exact_pose(self, att: _Attached) -> None:
+        """Bring an attached obstacle's recorded pose to the link's frame at the last Conf row."""
+        if att.row is None:
+            return
+        t = self._link_frames(self._robots[att.robot], att.row)[att.link] @ att.relative
+        self._obstacles[att.obstacle].pose = np.concatenate([t[:3, 3], matrix_to_quat(t[:3, :3])])
+        att.row = None
 
     def link_poses(self, robot: int = 0) -> list[np.ndarray]:
         """World 4x4 frame of every link of a robot as pybullet holds it now."""
@@ -416,9 +442,15 @@ class PybulletWorld:
 
     def obstacle_pose(self, name: str) -> np.ndarray:
         """Current 7-number pose of an obstacle (an attached one follows its link)."""
-        return self._obstacle(name).pose.copy()
+        ob = self._obstacle(name)
+        if name in self._attached:
+            self._exact_pose(self._attached[name])
+        return ob.pose.copy()
 
     def _place_obstacle(self, ob: _Obstacle) -> None:
+        self._seen = None                  # its stale contact points move with it (see is_valid)
+        if self._batch is not None:
+            self._batch.seen = None
         if not ob.bodies:
             return
         frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
@@ -484,11 +516,15 @@ class PybulletWorld:
             # the holding link cannot move relative to the object, and was checked clear just now
             p.setCollisionFilterPair(bid, rob.body, -1, rob.pyb(link), 0, physicsClientId=cid)
             self._margin[bid] = MARGIN
-        att = _Attached(obstacle, rob.index, link, relative, bid)
+        pos, orn = self._pyb_link_frame(rob, link)
+        off = np.linalg.inv(_matrix(pos, orn)) @ pose_to_matrix(ob.pose)
+        att = _Attached(obstacle, rob.index, link, relative, bid,
+                        (off[:3, 3].tolist(), matrix_to_quat(off[:3, :3]).tolist()))
         if bid >= 0:
             self._owner[bid] = ("attached", att)
         self._attached[obstacle] = att
         self._hot.clear()
+        self._seen = None
 
     def _touches(self, rob: _Robot, ob: _Obstacle) -> bool:
         p, cid = self._p, self._cid
@@ -504,9 +540,11 @@ class PybulletWorld:
     def detach(self, obstacle: str) -> None:
         """Release an attached obstacle where it is now."""
         ob = self._obstacle(obstacle)
-        att = self._attached.pop(obstacle, None)
+        att = self._attached.get(obstacle)
         if att is None:
             raise QueryError(f"obstacle '{obstacle}' is not attached")
+        self._exact_pose(att)
+        del self._attached[obstacle]
         p, cid = self._p, self._cid
         if att.body >= 0:
             p.removeBody(att.body, physicsClientId=cid)
@@ -516,6 +554,7 @@ class PybulletWorld:
             self._place_obstacle(ob)
             p.setCollisionFilterGroupMask(ob.bodies[0], -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
+        self._seen = None
 
     @property
     def attached(self) -> dict[str, tuple[int, int]]:
@@ -552,40 +591,47 @@ class PybulletWorld:
             return False
         p, cid = self._p, self._cid
         hot = self._hot
-        for i, (a, b, la, lb, limit) in enumerate(hot):
-            for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
-                if pt[8] <= limit:
-                    if i:
-                        hot.insert(0, hot.pop(i))
-                    return False
-        cleared = hot              # pairs a fresh query has just found clear at this very state
+        # The hot pairs go first while what their hits save (a detection pass) outweighs what their
+        # misses cost: many colliding states in a row, as when a planner extends into an obstacle, or
+        # a robot whose detection pass is dear.  Timings steer only the order, never a verdict.
+        rate = self._hot_rate
+        cleared = hot if rate * self._t_pass >= (1.0 - rate) * self._t_miss else ()
+        if cleared:
+            t0 = perf_counter()
+            for i, (a, b, la, lb, limit) in enumerate(cleared):
+                for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
+                    if pt[8] <= limit:
+                        if i:
+                            hot.insert(0, hot.pop(i))
+                        self._hot_rate += (1.0 - rate) * HOT_DECAY
+                        return False
+            t1 = perf_counter()
+            self._t_miss += (t1 - t0 - self._t_miss) * HOT_DECAY
+        else:
+            t1 = perf_counter()
+        # from here on `cleared` holds the pairs a fresh query has just found clear at this state
+        self._hot_rate -= rate * HOT_DECAY
         p.performCollisionDetection(physicsClientId=cid)
         points = p.getContactPoints(physicsClientId=cid)
+        self._t_pass += (perf_counter() - t1 - self._t_pass) * HOT_DECAY
+        seen, self._seen = self._seen, {}
         if not points:
             return True
-        # A point deeper than TRUST past the limit is a collision: a stale point of Bullet's persistent
-        # manifolds moves with its bodies and is dropped after BREAKING of sliding. Shallower points get
-        # a fresh query. So does every pair with an obstacle (a triangle mesh), even when its points are
-        # clear: all its triangles share one 4-point manifold, which can lose the deepest point.
         margin, touch, concave = self._margin, self.touch, self._concave
-        pairs: dict[tuple, float] = {}
-        for cp in points:
-            a, b = cp[1], cp[2]
-            limit = touch - margin[a] - margin[b]
-            excess = cp[8] - limit
-            if excess < -TRUST:
-                self._remember((a, b, cp[3], cp[4], limit))
-                return False
-            if excess < 0.0 or a in concave or b in concave:
-                key = (a, b, cp[3], cp[4], limit)
-                if excess < pairs.get(key, math.inf):
-                    pairs[key] = excess
+        pairs, deep = _sort_points(points, margin, touch, concave, seen, self._seen)
+        if deep is not None:
+            if not cleared and deep in hot:
+                self._hot_rate += HOT_DECAY
+            self._remember(deep)
+            return False
         for key in sorted(pairs, key=pairs.__getitem__):
             a, b, la, lb, limit = key
             if cleared and key in cleared:
                 continue           # the same fresh query would give the same answer
             for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
                 if pt[8] <= limit:
+                    if not cleared and key in hot:     # a hot query would have decided it
+                        self._hot_rate += HOT_DECAY
                     self._remember(key)
                     return False
         return True
@@ -681,6 +727,7 @@ class PybulletWorld:
         """Verdict and every touching pair of bodies/links for a Conf row (slower than is_valid)."""
         self.set_conf(row)
         self._p.performCollisionDetection(physicsClientId=self._cid)
+        self._seen = None                          # a pass is_valid did not record (see is_valid)
         contacts = self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always
         contacts.sort(key=lambda c: (c.kind, c.body, c.link, c.other, c.other_link))
         return CollisionReport(not contacts, tuple(contacts))
@@ -723,9 +770,9 @@ class _BatchWorld:
     Copy k of every robot is in collision group 1 << (k + 2) with mask group | static, so copies of
     different slots never meet, while each slot sees the obstacles, its own robots' self pairs (with
     the same pair filters as the main world) and its robot-robot pairs: one detection pass decides
-    `slots` states.  Every state is decided with `is_valid`'s rule (deep points decide, shallow ones
-    and every obstacle pair get a fresh getClosestPoints on that slot's copies), so its verdict is the
-    same.  A slot not used by a pass is parked far away at the last state it proved collision-free.
+    `slots` states.  Every state is decided with `is_valid`'s rule (every pair reported past the limit,
+    and every obstacle pair, gets a fresh getClosestPoints on that slot's copies), so its verdict is
+    the same.  A slot not used by a pass is parked far away at the last state it proved collision-free.
     """
 
     def __init__(self, world: PybulletWorld, slots: int):
@@ -785,6 +832,7 @@ class _BatchWorld:
                 self.slot_of[bid] = k
                 row.append(bid)
             self.bodies.append(row)
+        self.seen: dict | None = None              # obstacle-pair points of the last pass (see _sort_points)
         self.safe: list | None = None              # a row proved collision-free, for parking
         self.parked = [False] * self.slots
         self.state_ok = [False] * self.slots      # the slot's state was proved collision-free
@@ -798,6 +846,7 @@ class _BatchWorld:
         self.homes = [(r.home[:3].tolist(), r.home[3:].tolist(), r.se3) for r in w._robots]
         self.controls = w._controls
         self.safe = None
+        self.seen = None
         for k in range(self.slots):
             self.parked[k] = False
             self.state_ok[k] = False
@@ -837,29 +886,24 @@ class _BatchWorld:
                 self._park(k)
         p.performCollisionDetection(physicsClientId=cid)
         points = p.getContactPoints(physicsClientId=cid)
-        deep = [False] * m
+        seen, self.seen = self.seen, {}
         pairs: list[dict] = [{} for _ in range(m)]
+        deep: list = [None] * m
         if points:
-            margin, touch, concave, slot_of = self.margin, self.world.touch, self.concave, self.slot_of
+            by_slot: list[list] = [[] for _ in range(self.slots)]
+            slot_of = self.slot_of
             for cp in points:
-                a, b = cp[1], cp[2]
-                k = slot_of.get(a)
-                if k is None:
-                    k = slot_of[b]
-                if k >= m or deep[k]:
-                    continue
-                limit = touch - margin[a] - margin[b]
-                excess = cp[8] - limit
-                if excess < -TRUST:
-                    deep[k] = True
-                elif excess < 0.0 or a in concave or b in concave:
-                    key = (a, b, cp[3], cp[4], limit)
-                    got = pairs[k]
-                    if excess < got.get(key, math.inf):
-                        got[key] = excess
+                k = slot_of.get(cp[1])
+                by_slot[slot_of[cp[2]] if k is None else k].append(cp)
+            margin, touch, concave = self.margin, self.world.touch, self.concave
+            for k, got in enumerate(by_slot):       # every slot's points go on record
+                if got:
+                    found = _sort_points(got, margin, touch, concave, seen, self.seen)
+                    if k < m:
+                        pairs[k], deep[k] = found
         out = []
         for k in range(m):
-            ok = not deep[k]
+            ok = deep[k] is None
             if ok and pairs[k]:
                 got = pairs[k]
                 for a, b, la, lb, limit in sorted(got, key=got.__getitem__):
@@ -884,6 +928,47 @@ class _BatchWorld:
                 self._p.disconnect(physicsClientId=cid)
             except Exception:
                 pass
+
+
+def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | None,
+                 record: dict) -> tuple[dict, tuple | None]:
+    """Read one detection pass: (pairs to re-test by a fresh query -> their worst excess, a pair
+    decided colliding without one, or None); records each obstacle pair's points in `record`.
+
+    Bullet's persistent manifolds keep a point from an earlier pass while its bodies move along its
+    normal (a point is dropped only after BREAKING of sliding or of separation), so a deep point can
+    be stale: a finger that went through a glass wall still reports the wall, deeper and deeper.
+    Between two passes a stale point's position on a static obstacle stays bit for bit the same (the
+    manifold recomputes it from the obstacle's unchanged frame), while the narrow phase's new points
+    land elsewhere.  So a point deeper than TRUST on an obstacle pair decides alone when that position
+    was not reported by the previous pass (`seen`, None when unknown); every other pair past the
+    limit, and every obstacle pair (its triangles share one 4-point manifold, which can lose the
+    deepest point), gets a fresh query.  Pairs of two moving bodies always get one.
+    """
+    pairs: dict[tuple, float] = {}
+    deep = None
+    for cp in points:
+        a, b = cp[1], cp[2]
+        limit = touch - margin[a] - margin[b]
+        excess = cp[8] - limit
+        ca = a in concave
+        if ca or b in concave:
+            key = (a, b, cp[3], cp[4], limit)
+            where = cp[5] if ca else cp[6]
+            got = record.get(key)
+            if got is None:
+                record[key] = got = set()
+            got.add(where)
+            if (deep is None and excess < -TRUST and seen is not None
+                    and where not in seen.get(key, ())):
+                deep = key
+        elif excess < 0.0:
+            key = (a, b, cp[3], cp[4], limit)
+        else:
+            continue
+        if excess < pairs.get(key, math.inf):
+            pairs[key] = excess
+    return pairs, deep
 
 
 def _rigid(links, a: int, b: int) -> bool:

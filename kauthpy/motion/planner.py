@@ -21,10 +21,12 @@ from ompl import util as ou
 
 from kauthpy.errors import PlannerError
 from kauthpy.motion.params import SAMPLER, KauthpyWarning, resolve_params, simplify_mode
+from kauthpy.motion.native import BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, run_native
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
 from kauthpy.motion.registry import PlannerEntry, available, get_planner
+from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
 from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, UniformStream, ValidSampler,
@@ -32,6 +34,7 @@ from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, Un
 from kauthpy.motion.space import (CheckCounter, EdgeResolution, Layout, MotionChecker, OmplSpace,
                                   edge_resolution, ompl_validity_fn, path_length)
 
+BACKENDS = ("auto", "python", "native")
 _STATUS = {
     "EXACT_SOLUTION": MotionStatus.EXACT,
     "APPROXIMATE_SOLUTION": MotionStatus.APPROXIMATE,
@@ -113,14 +116,17 @@ def _empty(dim: int) -> np.ndarray:
 
 def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str] | None = None, *,
           time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
-          strict_params: bool = False, box_sampling: str = "refuse") -> MotionResult:
+          strict_params: bool = False, box_sampling: str = "refuse", backend: str = "auto") -> MotionResult:
     """Plan init -> goal with a Kautham-named planner and Kautham parameter keys.
 
     time_limit None means `_Max Planning Time`.  seed None draws one (reported in the result).
     resolution "default" (kauthpy's, finer) or "kautham" (Kautham's exact rule).  box_sampling
     "refuse" raises PlannerError when a planner that can only sample OMPL's SE3 x R^n box is
     asked to plan a problem whose control set reaches less than that box; "allow" runs it anyway
-    (its path may then leave the control set; the result notes it).
+    (its path may then leave the control set; the result notes it).  backend "auto" runs OMPL's C++
+    RRT / RRTConnect on the exact reduced space of an axis-separable control map (native.py) and
+    kauthpy's Python planner otherwise; "python" always runs the Python planner; "native" refuses
+    (PlannerError) a problem or planner without the reduced space.  MotionResult.backend says which ran.
     """
     entry = get_planner(planner)
     p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
@@ -129,6 +135,8 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
         raise PlannerError(f"time limit must be a positive number of seconds, got {time_limit!r}")
     if box_sampling not in ("refuse", "allow"):
         raise PlannerError(f"box_sampling must be 'refuse' or 'allow', got {box_sampling!r}")
+    if backend not in BACKENDS:
+        raise PlannerError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
     notes: list[str] = []
     if p["_Incremental (0/1)"] == 1:
         notes.append("_Incremental (0/1) = 1 ignored: kauthpy solves every query from scratch")
@@ -166,7 +174,16 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
                 raise PlannerError(msg + f"; planners that sample the control set: {alts}")
             notes.append(msg + "; run anyway (box_sampling='allow'), the path may leave the control set")
 
-    common = dict(planner=planner, seed=seed, params=p, backend=entry.backend,
+    reduction = None
+    if backend != "python":
+        why = (reduce_problem(problem, layout) if entry.name in NATIVE_CLASSES else
+               f"{planner} has no C++ counterpart on the reduced space (only {', '.join(NATIVE_CLASSES)})")
+        if not isinstance(why, str):
+            reduction = why
+        elif backend == "native":
+            raise PlannerError(f"no reduced-space OMPL planner for this query: {why}")
+    common = dict(planner=planner, seed=seed, params=p,
+                  backend=NATIVE_BACKEND if reduction is not None else entry.backend,
                   edge_resolution=_resolution_dict(res, leaf_lengths, layout),
                   sampler=SAMPLER_NAMES.get(kind, "random") if SAMPLER.key in p else "uniform",
                   ompl_seed=ompl_seed)
@@ -179,7 +196,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
 
     with ompl_log_level(ou.LOG_WARN):
         return _run(problem, entry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
-                    notes, common)
+                    notes, common, reduction)
 
 
 def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layout) -> dict:
@@ -189,13 +206,14 @@ def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layo
 
 
 def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
-         notes, common) -> MotionResult:
+         notes, common, reduction=None) -> MotionResult:
     ctx = PlanningContext(problem, layout, osp, checker, sampler, vsampler, rng, problem.init, problem.goal)
     # set on the SpaceInformation itself: its binding then lets the GC see the callback cycle
     osp.si.setStateValidityChecker(ompl_validity_fn(osp, problem.is_valid, counter))
     ss = og.SimpleSetup(osp.si)
     ss.setStartAndGoalStates(osp.state(problem.init), osp.state(problem.goal))
-    planner_obj = entry.build(ctx, osp.si, p)
+    # the reduced-space run needs this full-space setup only for simplification (its PathSimplifier)
+    planner_obj = entry.build(ctx, osp.si, p) if reduction is None else og.RRTConnect(osp.si)
     ss.setPlanner(planner_obj)
     try:
         try:
@@ -203,6 +221,8 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         except RuntimeError as e:  # an OMPL exception from the planner's setup
             raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: {e}; "
                                f"supported alternatives: {', '.join(available())}") from None
+        if reduction is not None:
+            return _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common)
         counter.calls = 0
         ps = ss.solve(limit)
         solve_time = float(ss.getLastPlanComputationTime())
@@ -235,25 +255,54 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
             if status is MotionStatus.EXACT:
                 result["status"] = MotionStatus.UNKNOWN
             return MotionResult(path=_empty(dim), **result)
-        path = og.PathGeometric(ss.getSolutionPath())
-        raw = _rows(osp, path)
-        mode = simplify_mode(p["_Simplify Solution"])
-        calls0 = counter.calls
-        t0 = time.perf_counter()
-        sst = simplify_path(mode, ss.getPathSimplifier(), path, osp, checker)
-        simplify_time = time.perf_counter() - t0 if mode != "none" else 0.0
-        stats.update(simplify_checks=counter.calls - calls0, simplify_steps=sst.primitives,
-                     simplify_undone=sst.reverted)
-        path.interpolate()
-        final = _rows(osp, path)
-        return MotionResult(raw_path=raw, raw_length=path_length(layout, raw), path=final,
-                            length=path_length(layout, final), simplify_time=simplify_time, simplify=mode,
-                            **result)
+        return _finish(og.PathGeometric(ss.getSolutionPath()), ss, p, layout, osp, counter, checker, stats, result)
     finally:
         osp.si.clearValidStateSamplerAllocator()
         if isinstance(planner_obj, PyPlanner):
             planner_obj.ctx = None
         ss.clear()
+
+
+def _finish(path, ss, p, layout, osp, counter, checker, stats, result) -> MotionResult:
+    """Simplify (Kautham's `_Simplify Solution`) and interpolate an exact solution path."""
+    raw = _rows(osp, path)
+    mode = simplify_mode(p["_Simplify Solution"])
+    calls0 = counter.calls
+    t0 = time.perf_counter()
+    sst = simplify_path(mode, ss.getPathSimplifier(), path, osp, checker)
+    simplify_time = time.perf_counter() - t0 if mode != "none" else 0.0
+    stats.update(simplify_checks=counter.calls - calls0, simplify_steps=sst.primitives,
+                 simplify_undone=sst.reverted)
+    path.interpolate()
+    final = _rows(osp, path)
+    return MotionResult(raw_path=raw, raw_length=path_length(layout, raw), path=final,
+                        length=path_length(layout, final), simplify_time=simplify_time, simplify=mode,
+                        **result)
+
+
+def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common) -> MotionResult:
+    """Solve with OMPL's C++ planner on the reduced space; simplify on the full space's setup."""
+    out = run_native(entry.name, reduction, p, limit, problem, layout, checker, counter)
+    checks = counter.calls
+    status = _STATUS.get(out.status_name, MotionStatus.UNKNOWN)
+    eff = dict(p)
+    if "Range" in eff and not (eff["Range"] or 0) > 0:
+        eff["Range"] = layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
+    stats = {"reduced_dimension": reduction.dim}
+    result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
+                  notes=tuple(notes), stats=stats, **{**common, "params": eff})
+    dim = layout.dim
+    if status is MotionStatus.APPROXIMATE and out.path is not None:
+        return MotionResult(approx_path=out.path, approx_difference=out.difference,
+                            raw_length=path_length(layout, out.path), path=_empty(dim), **result)
+    if status is not MotionStatus.EXACT or out.path is None or not out.exact:
+        if status is MotionStatus.EXACT:
+            result["status"] = MotionStatus.UNKNOWN
+        return MotionResult(path=_empty(dim), **result)
+    path = og.PathGeometric(osp.si)
+    for q in out.path:
+        path.append(osp.state(q))
+    return _finish(path, ss, p, layout, osp, counter, checker, stats, result)
 
 
 def _effective_params(entry: PlannerEntry, p: dict, planner_obj) -> dict:

@@ -8,6 +8,8 @@ Two backends:
   OMPL's own uniform sampler of the SE3 x R^n box, because ompl 2.0.1's Python bindings lack
   StateSpace.setStateSamplerAllocator.  kauthpy runs them only on problems whose control image
   fills that box (planner.py checks it) and says why otherwise.
+When the control map is axis-separable affine, solve() runs omplRRT / omplRRTConnect as OMPL's C++
+classes on an exact reduced space instead of the Python ports (native.py; backend "ompl-reduced").
 """
 
 from __future__ import annotations

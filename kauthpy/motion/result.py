@@ -40,7 +40,9 @@ class MotionResult:
     separately.  Lengths are in OMPL's metric of the planning space.  seed reproduces the run:
     it seeds the numpy generators and (as ompl_seed) OMPL's seed generator, which solve() reseeds
     before creating any OMPL object, so repeats agree even within one process.  Runs that depend
-    on the clock (anytime planners, PRM phase switches) can still differ.
+    on the clock (anytime planners, PRM phase switches) can still differ.  backend says what ran:
+    "kauthpy" (a Python planner), "ompl" (a C++ planner on the full space) or "ompl-reduced" (OMPL's
+    C++ RRT / RRTConnect on the exact reduced space of a separable control map, native.py).
     """
 
     planner: str

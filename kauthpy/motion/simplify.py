@@ -8,6 +8,10 @@ calling the same OMPL primitives in the same order (partialShortcutPath, findBet
 smoothBSpline, reduceVertices, collapseCloseVertices), and after each primitive re-checks the
 changed motions with the planner's own resolution; a primitive whose result fails is undone.
 The result passes validate.py and stays on the control set.
+
+While it runs, OMPL's checkMotion is answered by the planner's MotionChecker (same states, same
+order, same verdicts as OMPL's DiscreteMotionValidator), and each motion it accepts is remembered,
+so the guard does not check a second time the shortcut OMPL has just checked.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
+from kauthpy.errors import PlannerError
 from kauthpy.motion.space import MotionChecker, OmplSpace
 
 BSPLINE_STEPS = 5  # Kautham: smoothBSpline(path, 5)
@@ -33,6 +38,26 @@ class SimplifyStats:
     reverted: int = 0
 
 
+class _RecordingValidator(ob.MotionValidator):
+    """OMPL checkMotion answered by a MotionChecker; the motions it accepts go into `ok`."""
+
+    def __init__(self, si: ob.SpaceInformation, conf, checker: MotionChecker, ok: set):
+        super().__init__(si)
+        self.conf, self.checker, self.ok = conf, checker, ok
+
+    def checkMotion(self, s1, s2, *last):
+        if last:
+            raise PlannerError("the guarded simplifier does not answer checkMotion with a last valid state")
+        a, b = self.conf(s1), self.conf(s2)
+        key = (a.tobytes(), b.tobytes())
+        if key in self.ok:
+            return True
+        if not self.checker.check_motion(a, b):
+            return False
+        self.ok.add(key)
+        return True
+
+
 class GuardedSimplifier:
     """OMPL PathSimplifier primitives, each undone if the path stops passing the motion checks."""
 
@@ -46,6 +71,11 @@ class GuardedSimplifier:
     def rows(self, path: og.PathGeometric) -> list[np.ndarray]:
         """The conf rows of a path."""
         return [self.osp.conf(path.getState(i)) for i in range(path.getStateCount())]
+
+    def trust(self, path: og.PathGeometric) -> None:
+        """Take every motion of a path as checked (the planner's own path, checked as it was built)."""
+        rows = self.rows(path)
+        self._ok.update((a.tobytes(), b.tobytes()) for a, b in zip(rows, rows[1:]))
 
     def valid(self, path: og.PathGeometric) -> bool:
         """Every motion of the path passes the planner's checks (known-good motions are cached)."""
@@ -97,10 +127,24 @@ class GuardedSimplifier:
 
 
 def simplify_path(mode: str, ps: og.PathSimplifier, path: og.PathGeometric, osp: OmplSpace,
-                  checker: MotionChecker) -> SimplifyStats:
-    """Apply Kautham's simplification mode ('none' | 'bspline' | 'simplify') to path in place."""
+                  checker: MotionChecker, *, checked: bool = True) -> SimplifyStats:
+    """Apply Kautham's simplification mode ('none' | 'bspline' | 'simplify') to path in place.
+
+    checked: the planner already checked every motion of `path` with `checker`, so the guard does not
+    check them again (were one invalid, the guard could only refuse every primitive, never repair it;
+    kauthpy.planning.plan re-validates the final path independently).
+    """
     g = GuardedSimplifier(ps, osp, checker)
+    if checked:
+        g.trust(path)
     step = {"bspline": g.bspline, "simplify": g.simplify_max}.get(mode)
-    if step is not None:
+    if step is None:
+        return g.stats
+    si = osp.si
+    old = si.getMotionValidator()
+    si.setMotionValidator(_RecordingValidator(si, osp.conf, checker, g._ok))
+    try:
         step(path)
+    finally:
+        si.setMotionValidator(old)        # also breaks the validator -> space cycle the GC cannot see
     return g.stats

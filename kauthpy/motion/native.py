@@ -1,0 +1,367 @@
+"""OMPL's C++ RRT / RRTConnect on an exact reduced space, for axis-separable affine control maps.
+
+The ompl 2.0.1 wheel cannot give a C++ planner Kautham's control-space state sampler (no
+StateSpace.setStateSamplerAllocator).  When the control map is axis-separable affine, it does not
+need to: every conf coordinate that varies is a + g * c_k of exactly one control c_k, every base
+rotation is fixed, and every parameter Kautham's getwithinbounds tests depends on one control at
+most.  Kautham's sampler (uniform controls, redrawn until within bounds) is then uniform on a box
+of controls, and that box, scaled per control, is a RealVectorStateSpace whose uniform sampler
+draws the same distribution.  The scaling makes the metric exact: each reduced leaf mirrors one
+leaf of the full space (a robot's R3 or R^n part, with its compound weight), and control k's
+coordinate is z_k = s_k c_k with s_k the weighted norm of its conf coefficients, so the leaf's
+Euclidean distance equals the full leaf's.  Distances, Range steps and linear interpolation agree
+with the full space; edges are still decided by kauthpy's MotionChecker on full conf rows (a
+Python MotionValidator), so segment counts, check order and counts are the Python planners' and
+the independent validator's.  Everything else (sampling, nearest neighbours, tree bookkeeping)
+runs in C++.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+
+from kauthpy.errors import PlannerError
+from kauthpy.model.controls import ControlSet, base_pose
+from kauthpy.motion.problem import MotionProblem
+from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
+from kauthpy.motion.space import DBL_EPS, CheckCounter, Layout, MotionChecker, _capsule
+
+BACKEND = "ompl-reduced"
+NATIVE_CLASSES = {"omplRRTConnect": "RRTConnect", "omplRRT": "RRT"}
+MIN_ACCEPTANCE = 0.1   # below it Kautham's 100 draws could run out (0.9^100 ~ 3e-5): keep Python
+ZERO = 1e-12           # conf coefficients this small (relative) are rounding of a rotation, not a control
+
+
+@dataclass(frozen=True)
+class ReducedLeaf:
+    """One leaf of the reduced space: the controls it holds, their scales, its compound weight."""
+
+    name: str
+    controls: tuple[int, ...]
+    scales: tuple[float, ...]
+    low: tuple[float, ...]      # box of the controls (in [0, 1])
+    high: tuple[float, ...]
+    weight: float
+
+
+class Reduction:
+    """Reduced coordinates z <-> full conf rows q = a + coef * z[src] (an exact affine map)."""
+
+    def __init__(self, layout: Layout, base: np.ndarray, cols: np.ndarray, src: np.ndarray,
+                 coef: np.ndarray, leaves: list[ReducedLeaf], acceptance: float):
+        self.layout = layout
+        self.base = base
+        self.cols, self.src, self.coef = cols, src, coef
+        self.leaves = leaves
+        self.acceptance = acceptance
+        self.dim = sum(len(leaf.controls) for leaf in leaves)
+        self.scales = np.array([s for leaf in leaves for s in leaf.scales])
+        self.controls = [k for leaf in leaves for k in leaf.controls]
+        # the coordinate each reduced number is read back from (the one with the largest coefficient)
+        pick = {}
+        for i, (c, j, g) in enumerate(zip(cols.tolist(), src.tolist(), coef.tolist())):
+            if j not in pick or abs(g) > abs(coef[pick[j]]):
+                pick[j] = i
+        self._inv = np.array([pick[j] for j in range(self.dim)], dtype=np.intp)
+
+    def conf(self, z: np.ndarray) -> np.ndarray:
+        """Full conf row of reduced coordinates z."""
+        q = self.base.copy()
+        q[self.cols] += self.coef * z[self.src]
+        return q
+
+    def reduced(self, q: np.ndarray) -> np.ndarray:
+        """Reduced coordinates of a conf row on the control image (PlannerError if it is not)."""
+        i = self._inv
+        z = (np.asarray(q, float)[self.cols[i]] - self.base[self.cols[i]]) / self.coef[i]
+        back = self.conf(z)
+        if not np.allclose(back, q, rtol=0.0, atol=1e-9):
+            raise PlannerError("a query conf is not on the image of the control set")
+        return z
+
+
+def _control_set(problem: MotionProblem) -> ControlSet | None:
+    cs = getattr(problem.controls_to_conf, "__self__", None)
+    return cs if isinstance(cs, ControlSet) else None
+
+
+def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
+    """The exact reduced space of a problem, or why there is none (a sentence)."""
+    cs = _control_set(problem)
+    if cs is None:
+        return "the control map is not a Kautham control matrix"
+    p = cs.size
+    frozen = (np.asarray(problem.frozen_controls, bool) if problem.frozen_controls is not None
+              else np.zeros(p, bool))
+    active = ~frozen
+    if len(cs.bodies) != len(layout.robots) or [r.se3 for r in layout.robots] != list(map(bool, cs.se3)):
+        return "the control set does not match the planning layout"
+    lo_c, hi_c = np.zeros(p), np.ones(p)
+
+    def limit(k: int, a: float, g: float, lo: float, hi: float) -> None:
+        """Intersect control k's interval with {c : lo <= a + g c <= hi}."""
+        x, y = (lo - a) / g, (hi - a) / g
+        lo_c[k] = max(lo_c[k], min(x, y))
+        hi_c[k] = min(hi_c[k], max(x, y))
+
+    base = np.zeros(layout.dim)
+    terms: list[tuple[int, int, float]] = []        # (conf column, control, coefficient per unit control)
+    col = 0
+    for body, K, o, se3 in zip(cs.bodies, cs.K, cs.offsets, cs.se3):
+        Ka = np.where(active[None, :], K, 0.0)
+        P0 = o - 0.5 * Ka.sum(axis=1)               # parameters at c = 0 (frozen controls at 0.5)
+        used = range(len(o)) if se3 else range(6, len(o))
+        for j in used:
+            nz = np.flatnonzero(Ka[j])
+            if len(nz) > 1:
+                return f"parameter {j} of '{body.name}' depends on {len(nz)} controls"
+            if len(nz) == 0:
+                if not 0.0 <= P0[j] <= 1.0:
+                    return f"parameter {j} of '{body.name}' is outside [0, 1] for every control"
+            else:
+                limit(int(nz[0]), P0[j], Ka[j, nz[0]], 0.0, 1.0)
+        if se3:
+            if np.any(Ka[3:6]):
+                return f"the control set rotates the base of '{body.name}'"
+            rng = body.home_limits()
+            span3 = rng[:, 1] - rng[:, 0]
+            R = body.home_rotation()
+            pose0 = base_pose(body, P0[:6])
+            G = R @ (span3[:, None] * Ka[:3])       # world position per unit control
+            base[col:col + 7] = pose0
+            for m in range(3):
+                terms += [(col + m, int(k), float(G[m, k])) for k in np.flatnonzero(G[m])]
+            col += 7
+        n = body.dof
+        span = body.upper - body.lower
+        mov = body.movable.astype(float)
+        base[col:col + n] = (body.lower + P0[6:] * span) * mov
+        G = Ka[6:] * (span * mov)[:, None]
+        for j in range(n):
+            terms += [(col + j, int(k), float(G[j, k])) for k in np.flatnonzero(G[j])]
+        col += n
+    if col != layout.dim:
+        return "the control set does not match the planning layout"
+    if not terms:
+        return "no control moves anything"
+    top = max(abs(g) for _, _, g in terms)
+    terms = [t for t in terms if abs(t[2]) > ZERO * top]
+    by_col: dict[int, list] = {}
+    for c, k, g in terms:
+        by_col.setdefault(c, []).append((k, g))
+    if any(len(v) > 1 for v in by_col.values()):
+        c = next(c for c, v in by_col.items() if len(v) > 1)
+        return f"conf number {c} depends on {len(by_col[c])} controls"
+    # OMPL's bounds (satisfiesBounds) on every linear coordinate
+    for i, lo, hi in zip(layout.lin_idx.tolist(), layout.lin_lo.tolist(), layout.lin_hi.tolist()):
+        if i in by_col:
+            (k, g), = by_col[i]
+            limit(k, base[i], g, lo, hi)
+        elif not lo - DBL_EPS <= base[i] <= hi + DBL_EPS:
+            return f"conf number {i} is outside its bounds for every control"
+    free = np.flatnonzero(active)
+    widths = hi_c[free] - lo_c[free]
+    if np.any(widths <= 1e-9):
+        return "a control has an empty range within bounds"
+    acceptance = float(np.prod(widths))
+    if acceptance < MIN_ACCEPTANCE:
+        return f"Kautham's sampler accepts only {acceptance:.1%} of its draws"
+    leaf_of = {}
+    for li, leaf in enumerate(layout.leaves):
+        for i in leaf.idx.tolist():
+            leaf_of[i] = li
+    controls: dict[int, dict[int, list]] = {}       # leaf -> control -> [(column, coefficient)]
+    for c, k, g in terms:
+        controls.setdefault(leaf_of[c], {}).setdefault(k, []).append((c, g))
+    owners: dict[int, int] = {}
+    for li, ks in controls.items():
+        for k in ks:
+            if owners.setdefault(k, li) != li:
+                return f"control {k} moves two parts of the space ({layout.leaves[owners[k]].name}, " \
+                       f"{layout.leaves[li].name})"
+    leaves, cols, src, coef = [], [], [], []
+    j = 0                                           # index of the next reduced coordinate
+    for li in sorted(controls):
+        leaf = layout.leaves[li]
+        pos = {i: n for n, i in enumerate(leaf.idx.tolist())}
+        w = leaf.weights if leaf.weights is not None else np.ones(len(leaf.idx))
+        weight = (layout.robots[leaf.robot].weight_se3[0] if leaf.kind == "R3" else 1.0)
+        ks = sorted(controls[li])
+        scales = []
+        for k in ks:
+            s = math.sqrt(sum((w[pos[c]] * g) ** 2 for c, g in controls[li][k]))
+            for c, g in controls[li][k]:
+                cols.append(c)
+                src.append(j)
+                coef.append(g / s)
+            scales.append(s)
+            j += 1
+        leaves.append(ReducedLeaf(leaf.name, tuple(ks), tuple(scales),
+                                  tuple(float(lo_c[k]) for k in ks), tuple(float(hi_c[k]) for k in ks), weight))
+    return Reduction(layout, base, np.array(cols, np.intp), np.array(src, np.intp), np.array(coef),
+                     leaves, acceptance)
+
+
+class ReducedSpace:
+    """The OMPL space of a Reduction: RealVector leaves (weighted compound), box bounds, a codec."""
+
+    def __init__(self, red: Reduction):
+        self.red = red
+        spaces = []
+        for leaf in red.leaves:
+            rv = ob.RealVectorStateSpace(len(leaf.controls))
+            rv.setName(f"reduced_{leaf.name}")
+            b = ob.RealVectorBounds(len(leaf.controls))
+            for n, (s, lo, hi) in enumerate(zip(leaf.scales, leaf.low, leaf.high)):
+                b.setLow(n, s * lo)
+                b.setHigh(n, s * hi)
+            rv.setBounds(b)
+            spaces.append(rv)
+        if len(spaces) == 1 and red.leaves[0].weight == 1.0:
+            self.space = spaces[0]
+        else:
+            self.space = ob.CompoundStateSpace()
+            for rv, leaf in zip(spaces, red.leaves):
+                self.space.addSubspace(rv, float(leaf.weight))
+        self._keep = spaces
+        self.si = ob.SpaceInformation(self.space)
+        self.low = np.array([s * lo for leaf in red.leaves for s, lo in zip(leaf.scales, leaf.low)])
+        self.high = np.array([s * hi for leaf in red.leaves for s, hi in zip(leaf.scales, leaf.high)])
+        self.buf = np.zeros(red.dim)
+        self._cap = _capsule(self.buf)
+        self._ser = self.space.serialize
+        self._deser = self.space.deserialize
+        self.exact: dict[bytes, np.ndarray] = {}   # reduced states of given conf rows -> those rows
+
+    def conf(self, state) -> np.ndarray:
+        """Full conf row of a reduced OMPL state (a query's own row for its start and goal)."""
+        self._ser(self._cap, state)
+        q = self.exact.get(self.buf.tobytes()) if self.exact else None
+        return self.red.conf(self.buf) if q is None else q.copy()
+
+    def state(self, q: np.ndarray):
+        """A new reduced OMPL state for a conf row on the control image; conf() gives q back."""
+        self.buf[:] = np.clip(self.red.reduced(q), self.low, self.high)
+        self.exact[self.buf.tobytes()] = np.array(q, dtype=float)
+        s = self.si.allocState()
+        self._deser(s, self._cap)
+        return s
+
+
+class ReducedMotionValidator(ob.MotionValidator):
+    """checkMotion on reduced states = kauthpy's MotionChecker on the full conf rows."""
+
+    def __init__(self, si: ob.SpaceInformation, rsp: ReducedSpace, checker: MotionChecker):
+        super().__init__(si)
+        self.rsp = rsp
+        self.checker = checker
+        self.known: dict[bytes, np.ndarray] = {}   # states proved valid (tree nodes) -> their conf rows
+
+    def _row(self, state) -> tuple[bytes, np.ndarray | None]:
+        rsp = self.rsp
+        rsp._ser(rsp._cap, state)
+        key = rsp.buf.tobytes()
+        return key, self.known.get(key)
+
+    def checkMotion(self, s1, s2, *last):
+        if last:
+            raise PlannerError("the reduced space does not answer checkMotion with a last valid state")
+        red, buf = self.rsp.red, self.rsp.buf
+        key1, a = self._row(s1)
+        if a is None:
+            a = self.rsp.exact.get(key1)
+            a = red.conf(buf) if a is None else a
+        key2, b = self._row(s2)
+        end_known = b is not None
+        if b is None:
+            b = self.rsp.exact.get(key2)
+            b = red.conf(buf) if b is None else b
+        ok = self.checker.check_motion(a, b, check_end=not end_known)
+        if ok:
+            self.known[key1] = a
+            self.known[key2] = b
+        return ok
+
+
+def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter):
+    """State validity on reduced states: reduced bounds, then bounds and is_valid of the full row.
+
+    It holds what it needs, not `rsp`, whose SpaceInformation holds it: a cycle through C++ that
+    Python's GC cannot see would leak the space (see space.ompl_validity_fn).
+    """
+    satisfies, ser, cap, buf, red, exact = (rsp.space.satisfiesBounds, rsp._ser, rsp._cap, rsp.buf, rsp.red,
+                                            rsp.exact)
+    valid = checker.valid
+
+    def check(state) -> bool:
+        if not satisfies(state):
+            counter.calls += 1
+            return False
+        ser(cap, state)
+        q = exact.get(buf.tobytes())
+        return valid(red.conf(buf) if q is None else q.copy())
+
+    check._buf = buf  # keep the capsule's memory alive with the callback
+    return check
+
+
+@dataclass
+class NativeOutcome:
+    """What the C++ planner returned, in full conf rows."""
+
+    status_name: str
+    solve_time: float
+    path: np.ndarray | None
+    exact: bool
+    difference: float
+    num_states: int
+
+
+def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem: MotionProblem,
+               layout: Layout, checker: MotionChecker, counter: CheckCounter) -> NativeOutcome:
+    """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
+    rsp = ReducedSpace(red)
+    si = rsp.si
+    mv = ReducedMotionValidator(si, rsp, checker)
+    si.setStateValidityChecker(validity_fn(rsp, checker, counter))
+    si.setMotionValidator(mv)
+    ss = og.SimpleSetup(si)
+    start, goal = rsp.state(problem.init), rsp.state(problem.goal)
+    ss.setStartAndGoalStates(start, goal)
+    mv.known.update({k: v.copy() for k, v in rsp.exact.items()})
+    cls = NATIVE_CLASSES[planner_name]
+    planner = getattr(og, cls)(si)
+    rng = float(p.get("Range") or 0.0)
+    # 0: OMPL's automatic Range, from the full space's extent
+    planner.setRange(rng if rng > 0 else layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION)
+    if cls == "RRT":
+        planner.setGoalBias(float(p["Goal Bias"]))
+    ss.setPlanner(planner)
+    try:
+        ss.setup()
+        counter.calls = 0
+        ps = ss.solve(limit)
+        solve_time = float(ss.getLastPlanComputationTime())
+        pd = ob.PlannerData(si)
+        ss.getPlannerData(pd)
+        n = int(pd.numVertices())
+        name = ps.getStatus().name
+        path, exact, diff = None, False, math.nan
+        if ss.haveSolutionPath():
+            sp = ss.getSolutionPath()
+            path = np.array([rsp.conf(sp.getState(i)) for i in range(sp.getStateCount())])   # ends exact
+            exact = ss.haveExactSolutionPath()
+            diff = float(ss.getProblemDefinition().getSolutionDifference())
+        return NativeOutcome(name, solve_time, path, exact, diff, n)
+    finally:
+        ss.clear()
+        mv.rsp = mv.checker = None          # break the Python -> SpaceInformation -> validator cycle
+        mv.known = {}
+
+
+__all__ = ["BACKEND", "NATIVE_CLASSES", "Reduction", "reduce_problem", "run_native"]

@@ -1,0 +1,141 @@
+"""OMPL's C++ RRT / RRTConnect on the exact reduced space of axis-separable control maps (native.py):
+which problems reduce, that the reduced map, metric and edge checks equal the full space's, and
+that solve() runs it (deterministically per seed) with paths that pass the independent validator."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kauthpy.collision.pybullet_world import PybulletWorld
+from kauthpy.errors import PlannerError
+from kauthpy.model.problem import load_problem
+from kauthpy.motion.native import BACKEND, ReducedSpace, reduce_problem
+from kauthpy.motion.planner import solve
+from kauthpy.motion.space import Layout
+from kauthpy.motion.validate import validate_path
+from kauthpy.planning import motion_problem, planner_params
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
+MODELS = SHARED / "kautham-demos" / "demos" / "models"
+
+pytestmark = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
+
+SPASSAGE = "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml"
+REDUCIBLE = {SPASSAGE: 2, "UR5/ur5_table.xml": 6, "chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml": 14,
+             "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml": 8}
+NOT_REDUCIBLE = {"TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml": "depends on 2 controls",
+                 "Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml": "rotates the base"}
+
+
+@pytest.fixture(scope="module")
+def loaded():
+    """name -> (Problem, world, MotionProblem), built once; worlds closed at the end."""
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            pr = load_problem(DEMOS / name, models=(MODELS,))
+            world = PybulletWorld(pr)
+            cache[name] = (pr, world, motion_problem(pr, world))
+        return cache[name]
+
+    yield get
+    for _, world, _ in cache.values():
+        world.close()
+
+
+@pytest.mark.parametrize("name", sorted(NOT_REDUCIBLE))
+def test_problems_that_do_not_reduce_say_why(name, loaded):
+    _, _, mp = loaded(name)
+    why = reduce_problem(mp, Layout(mp.robots))
+    assert isinstance(why, str) and NOT_REDUCIBLE[name] in why
+
+
+@pytest.mark.parametrize("name", sorted(REDUCIBLE))
+def test_reduced_map_metric_and_segment_counts_equal_the_full_space(name, loaded):
+    """On random controls within Kautham's bounds: the same conf rows, distances and segment counts."""
+    _, _, mp = loaded(name)
+    lay = Layout(mp.robots)
+    red = reduce_problem(mp, lay)
+    assert not isinstance(red, str), red
+    assert red.dim == REDUCIBLE[name]
+    rsp = ReducedSpace(red)
+    rng = np.random.default_rng(4)
+    rows, zs = [], []
+    while len(rows) < 60:
+        c = rng.random(mp.num_controls)
+        if mp.frozen_controls is not None:
+            c[mp.frozen_controls] = 0.5
+        q = mp.controls_to_conf(c)
+        if not (mp.controls_within_bounds(c) and lay.in_bounds(q)):
+            continue
+        z = red.scales * c[red.controls]
+        assert np.allclose(red.conf(z), q, rtol=0, atol=1e-12)
+        assert np.allclose(red.reduced(q), z, rtol=0, atol=1e-9)
+        rows.append(q)
+        zs.append(z)
+    states = []
+    for z in zs:
+        s = rsp.si.allocState()
+        rsp.buf[:] = z
+        rsp._deser(s, rsp._cap)
+        states.append(s)
+    lengths = [0.05] * len(lay.leaves)
+    for i in range(len(rows) - 1):
+        a, b = rows[i], rows[i + 1]
+        assert rsp.space.distance(states[i], states[i + 1]) == pytest.approx(lay.distance(a, b), rel=1e-12)
+        mid = rsp.si.allocState()
+        rsp.space.interpolate(states[i], states[i + 1], 0.3, mid)
+        assert np.allclose(rsp.conf(mid), lay.interpolate(a, b, 0.3), rtol=0, atol=1e-12)
+        # per reduced leaf, the Euclidean distance equals the full leaf's (what segment counts use)
+        full = lay.leaf_distances(a, b)[0]
+        k = 0
+        for leaf in red.leaves:
+            n = len(leaf.controls)
+            li = [x.name for x in lay.leaves].index(leaf.name)
+            assert np.linalg.norm(zs[i][k:k + n] - zs[i + 1][k:k + n]) == pytest.approx(full[li], rel=1e-12)
+            k += n
+        assert lay.segment_count(a, b, lengths) >= 1
+
+
+@pytest.mark.parametrize("resolution", ["kautham", "default"])
+def test_spassage_rrtconnect_runs_native_validates_and_repeats(resolution, loaded):
+    pr, _, mp = loaded(SPASSAGE)
+    params = planner_params(pr)
+    runs = [solve(mp, pr.planner.name, params, seed=3, resolution=resolution, time_limit=5.0) for _ in range(2)]
+    r = runs[0]
+    assert r.backend == BACKEND and r.solved, (r.backend, r.status)
+    assert np.array_equal(r.raw_path[0], mp.init) and np.array_equal(r.raw_path[-1], mp.goal)
+    assert validate_path(mp, r.raw_path, r.edge_resolution) == []
+    assert validate_path(mp, r.path, r.edge_resolution) == []
+    assert r.stats["reduced_dimension"] == 2
+    # the same seed, the same tree and path (OMPL's RNG reseeded by solve)
+    assert np.array_equal(runs[1].raw_path, r.raw_path)
+    assert runs[1].collision_checks == r.collision_checks
+
+
+def test_rrt_native_on_the_ur5(loaded):
+    pr, _, mp = loaded("UR5/ur5_table.xml")
+    r = solve(mp, "omplRRT", planner_params(pr), seed=0, resolution="kautham", time_limit=5.0)
+    assert r.backend == BACKEND
+    if r.solved:
+        assert validate_path(mp, r.raw_path, r.edge_resolution) == []
+    else:
+        assert len(r.approx_path) and np.array_equal(r.approx_path[0], mp.init)
+
+
+def test_backend_choice(loaded):
+    pr, _, mp = loaded(SPASSAGE)
+    params = planner_params(pr)
+    assert solve(mp, pr.planner.name, params, seed=1, time_limit=2.0, backend="python").backend == "kauthpy"
+    with pytest.raises(PlannerError, match="no C\\+\\+ counterpart"):
+        solve(mp, "omplPRM", {}, seed=1, time_limit=0.1, backend="native")
+    with pytest.raises(PlannerError, match="backend must be"):
+        solve(mp, pr.planner.name, params, seed=1, backend="fast")
+    _, _, tx = loaded("TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml")
+    with pytest.raises(PlannerError, match="no reduced-space OMPL planner"):
+        solve(tx, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native")
