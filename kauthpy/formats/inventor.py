@@ -30,6 +30,7 @@ import numpy as np
 import trimesh
 
 from kauthpy.errors import MeshError
+from kauthpy.formats.grammar import lalr_parser
 
 log = logging.getLogger(__name__)
 
@@ -179,7 +180,7 @@ def inventor_mesh(path, scale=(1.0, 1.0, 1.0)) -> trimesh.Trimesh:
 
 @lru_cache(maxsize=None)
 def _parser() -> lark.Lark:
-    return lark.Lark(_GRAMMAR, parser="lalr", lexer="contextual")
+    return lalr_parser(_GRAMMAR, lexer="contextual")
 
 
 def _mode(text: str, file: str) -> str:

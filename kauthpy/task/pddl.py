@@ -22,6 +22,7 @@ from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..errors import FormatError
+from ..formats.grammar import lalr_parser
 from .pddl_ast import (Action, And, Arith, Assign, Atom, Compare, Derived, Domain, DurativeAction, Equals, Exists,
                        Expr, FHead, FluentInit, Forall, Formula, Function, Imply, InitElement, Metric, Name, Not, Num,
                        Or, Predicate, Problem, spelled, Timed, TimedLiteral, TypedName, When)
@@ -163,8 +164,8 @@ _READABLE = {"NAME": "a name", "VARIABLE": "a variable (?x)", "REQUIREMENT": "a 
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
-    return Lark(GRAMMAR, parser="lalr", lexer="contextual", start=["domain", "problem"],
-                propagate_positions=True, maybe_placeholders=False)
+    return lalr_parser(GRAMMAR, lexer="contextual", start=["domain", "problem"],
+                       propagate_positions=True, maybe_placeholders=False)
 
 
 def _describe_terminal(name: str) -> str:

@@ -1,0 +1,34 @@
+"""Lark LALR parsers built once per grammar and kept in the user's cache directory."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from pathlib import Path
+
+import lark
+
+
+def cache_dir() -> Path | None:
+    """kauthpy's private cache folder (created on demand), or None when it cannot be made."""
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    path = Path(base) / "kauthpy"
+    try:
+        path.mkdir(mode=0o700, parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return path if os.access(path, os.W_OK) else None
+
+
+def lalr_parser(grammar: str, **options) -> lark.Lark:
+    """A Lark LALR parser for `grammar`, loaded from the cache when this grammar was built before."""
+    options.setdefault("parser", "lalr")
+    folder = cache_dir()
+    if folder is None:
+        return lark.Lark(grammar, **options)
+    key = hashlib.sha256(repr((grammar, sorted(options.items()), lark.__version__)).encode()).hexdigest()[:24]
+    # a private folder (0700), not the shared temporary directory: lark's cache is a pickle
+    try:
+        return lark.Lark(grammar, cache=str(folder / f"lark-{key}.cache"), **options)
+    except (OSError, EOFError, ValueError):
+        return lark.Lark(grammar, **options)

@@ -1,0 +1,28 @@
+"""The cached Lark parsers: built once, reused, and rebuilt when the cache file is damaged."""
+
+from kauthpy.formats import grammar
+
+GRAMMAR = r"""
+start: NAME+
+NAME: /[a-z]+/
+%ignore " "
+"""
+
+
+def test_parser_is_cached_in_a_private_folder_and_survives_a_damaged_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    first = grammar.lalr_parser(GRAMMAR)
+    files = list((tmp_path / "kauthpy").glob("lark-*.cache"))
+    assert len(files) == 1
+    assert (tmp_path / "kauthpy").stat().st_mode & 0o077 == 0
+    files[0].write_bytes(b"not a pickle")
+    second = grammar.lalr_parser(GRAMMAR)
+    assert first.parse("ab cd").children == second.parse("ab cd").children == ["ab", "cd"]
+
+
+def test_unwritable_cache_falls_back_to_building(tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(blocker))  # a file, so no folder can be made below it
+    assert grammar.cache_dir() is None
+    assert grammar.lalr_parser(GRAMMAR).parse("x").children == ["x"]
