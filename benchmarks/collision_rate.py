@@ -22,8 +22,6 @@ import io
 import math
 import os
 import pstats
-import re
-import subprocess
 import sys
 import tempfile
 import time
