@@ -7,6 +7,7 @@
     outcome = run_benchmark(plan, "results", seed=1, jobs=2)  # resumes what is already stored
     print(summary_table(build_report("results").summaries))
 
-Modules: runner (plan and run), store (the Planner Arena SQLite database), log (OMPL's
+Modules: plan (configurations, jobs, seeds), zygote (one process per run), runner (run, resume,
+executors), store (the Planner Arena SQLite database), log (OMPL's
 benchmark log format), report (console table, PNG plots, HTML).
 """
