@@ -2,11 +2,15 @@
 planner kauthpy supports solves its own query within its own `_Max Planning Time`.
 
 The full sweep (10 seeded runs per problem) is `-m slow`; the default run plans a small sample.
+The sweep validates edges at Kautham's own resolution (1 % of the space's extent: the file as Kautham
+runs it), and every path is re-validated at that resolution; KAUTHPY_SWEEP_RESOLUTION=default runs
+it at kauthpy's finer default instead.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import warnings
 from pathlib import Path
 
@@ -93,14 +97,17 @@ def _time_limit(problem) -> float:
     return float(p["_Max Planning Time"])
 
 
-def _solve_rate(name: str, seeds) -> tuple[int, list]:
+SWEEP_RESOLUTION = os.environ.get("KAUTHPY_SWEEP_RESOLUTION", "kautham")
+
+
+def _solve_rate(name: str, seeds, resolution: str = "default") -> tuple[int, list]:
     problem = load_problem(DEMOS / name)
     limit = _time_limit(problem)
     runs = []
     for seed in seeds:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            out = plan(problem, seed=seed)
+            out = plan(problem, seed=seed, resolution=resolution)
         runs.append((seed, out.solved, round(out.result.solve_time, 3), out.result.status.name))
         assert out.result.solve_time <= limit * 1.05 + 0.05
     return sum(r[1] for r in runs), runs
@@ -135,5 +142,5 @@ def test_a_sample_of_problems_solves(name):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", plannable())
 def test_solves_within_its_own_time_in_9_of_10_runs(name):
-    solved, runs = _solve_rate(name, range(1, 11))
+    solved, runs = _solve_rate(name, range(1, 11), SWEEP_RESOLUTION)
     assert solved >= 9, runs
