@@ -10,6 +10,9 @@ import pytest
 
 from kauthpy.errors import PlannerError
 from kauthpy.motion.planner import solve
+from kauthpy.motion.prm import KauthamPRM
+from kauthpy.motion.problem import RobotLayout
+from kauthpy.motion.samplers import KauthamConfigMetric
 from kauthpy.motion.registry import REGISTRY, UNSUPPORTED, available, get_planner, ompl_geometric_planners
 from kauthpy.motion.result import MotionStatus
 from kauthpy.motion.space import Layout, edge_resolution
@@ -202,6 +205,38 @@ def test_prm_connection_filter_keeps_a_forest():
     near = solve(p, "omplPRM", {"_Max Planning Time": 10, "DistanceThreshold": 0.2, "BounceDistanceThreshold": 0.2,
                                 "MinGrowTime": 0.2, "MinExpandTime": 0.05}, seed=2)
     assert near.solved and near.params["MinGrowTime"] == 0.2
+
+
+def test_kautham_config_metric_weighs_position_and_raw_joints_but_not_rotation():
+    """Kautham's distanceBetweenSamples(CONFIGSPACE): its SE3 term clamps the quaternion dot to +-1."""
+    rob = RobotLayout("m", True, np.array([[0.0, 10.0]] * 3), (2.0, 50.0), np.array([[-3.0, 3.0]] * 2),
+                      np.array([1.0, 3.0]))
+    lay = Layout([rob])
+    metric = KauthamConfigMetric(lay)
+    a = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
+    b = np.array([3.0, 4.0, 0.0, 0.0, 0.0, math.sin(0.5), math.cos(0.5), 1.0, 1.0])  # 1 rad about z
+    assert metric(a, b) == pytest.approx(math.sqrt((2.0 * 5.0) ** 2 + 1.0 ** 2 + 3.0 ** 2))
+    assert metric(a, a) == 0.0
+    assert lay.distance(a, b) > metric(a, b) + 20.0  # OMPL's metric adds rho_r x the 0.5 rad arc, and sums
+
+
+def test_prm_bounces_five_states_within_the_threshold_whatever_bounce_steps(monkeypatch):
+    """Kautham's solve sizes its bounce work states with ompl's MAX_RANDOM_BOUNCE_STEPS (5)."""
+    p = point2d([(0.0, 0.45, 1.0, 0.55)])  # a closed wall: never solved, so expand phases run
+    seen = []
+    bounce = KauthamPRM._bounce
+
+    def spy(self, v):
+        out = bounce(self, v)
+        seen.append([self.bounce_metric(s, self.store.row(v)) for s in out])
+        return out
+
+    monkeypatch.setattr(KauthamPRM, "_bounce", spy)
+    r = solve(p, "omplPRM", {"_Max Planning Time": 0.8, "MinGrowTime": 0.2, "MinExpandTime": 0.2,
+                             "BounceSteps": 12, "BounceDistanceThreshold": 0.05}, seed=4)
+    assert not r.solved and r.stats["expand"] >= 1 and len(seen) > 10
+    assert max(len(d) for d in seen) == 5
+    assert max(max(d) for d in seen if d) <= 0.05 + 1e-12
 
 
 def test_lazyrrt_solves_a_narrow_s_passage():

@@ -97,8 +97,10 @@ PRM_KEYS = (
     _p("DistanceThreshold", 10.0, 0.0, INF, setter="distance_threshold", lo_open=True,
        doc="connect milestones of different components closer than this"),
     _p("BounceDistanceThreshold", 10.0, setter="bounce_distance",
-       doc="bounce targets within this distance of the milestone; <= 0 uniform over the space"),
-    _p("BounceSteps", 5.0, 1.0, INF, "int", setter="bounce_steps", doc="states per random bounce motion"),
+       doc="bounce targets within this distance of the milestone, in Kautham's configuration-space metric "
+           "(rho_t x position and weighted joints, root of the sum of squares); <= 0 uniform over the space"),
+    _p("BounceSteps", 5.0, 1.0, INF, "int", setter="bounce_steps",
+       doc="accepted, no effect: Kautham's solve bounces 5 states (ompl's MAX_RANDOM_BOUNCE_STEPS) whatever it is"),
     _p("MaxNearestNeighbors", 10.0, 1.0, INF, "int", setter="setMaxNearestNeighbors",
        doc="k for neighbour connection"),
 )

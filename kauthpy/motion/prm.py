@@ -5,8 +5,11 @@ behaviour is reproduced here: grow phases of MinGrowTime (>= 0.2 s) alternate wi
 of MinExpandTime; a new milestone tries its MaxNearestNeighbors nearest milestones but connects
 only to those in another connected component and closer than DistanceThreshold (so the roadmap
 stays a forest); expansion picks milestones by failure ratio and makes random bounce motions of
-BounceSteps states whose targets lie within BounceDistanceThreshold of the milestone (Kautham's
-setCenterSample; <= 0 means uniform).  The first start-goal connection ends the search (A*).
+5 states (ompl's MAX_RANDOM_BOUNCE_STEPS: Kautham's constructRoadmap sizes its work states with
+it, so BounceSteps never reaches its solve) whose targets lie within BounceDistanceThreshold of the
+milestone in Kautham's configuration-space metric (setCenterSample with
+distanceBetweenSamples(CONFIGSPACE); <= 0 means uniform).  The first start-goal connection ends
+the search (A*).
 """
 
 from __future__ import annotations
@@ -19,8 +22,10 @@ import numpy as np
 
 from kauthpy.motion.nearest import RowStore
 from kauthpy.motion.pyplanner import EXACT, TIMEOUT, PlanOutcome, PyPlanner
+from kauthpy.motion.samplers import KauthamConfigMetric
 
 ROADMAP_BUILD_TIME = 0.2  # ompl / Kautham magic
+MAX_RANDOM_BOUNCE_STEPS = 5  # ompl / Kautham magic: the states of every bounce motion of the solve
 
 
 class _DisjointSets:
@@ -62,7 +67,9 @@ class KauthamPRM(PyPlanner):
         self.min_expand_time = min_expand_time
         self.distance_threshold = distance_threshold
         self.bounce_distance = bounce_distance
-        self.bounce_steps = int(bounce_steps)
+        self.bounce_steps_param = int(bounce_steps)  # Kautham's setBounceSteps: unused by its solve
+        self.bounce_steps = MAX_RANDOM_BOUNCE_STEPS
+        self.bounce_metric = KauthamConfigMetric(ctx.layout)
         self.star = star
         d = float(ctx.layout.state_dimension)
         self.k_prm = math.e + math.e / d  # ompl PRM* constant
@@ -128,14 +135,14 @@ class KauthamPRM(PyPlanner):
                     return
 
     def _bounce(self, v: int) -> list[np.ndarray]:
-        """ompl randomBounceMotion with Kautham's centre-sample sampler around milestone v."""
+        """ompl randomBounceMotion with Kautham's centre-sample sampler (its metric) around milestone v."""
         ctx = self.ctx
         center = self.store.row(v).copy()
         prev = center
         out = []
         for _ in range(self.bounce_steps):
             if self.bounce_distance > 0:
-                s = ctx.sampler.sample_center(center, self.bounce_distance)
+                s = ctx.sampler.sample_center(center, self.bounce_distance, self.bounce_metric)
             else:
                 s = ctx.sampler.sample_uniform()
             ok, frac = ctx.checker.last_valid(prev, s)

@@ -9,6 +9,8 @@ below follow Kautham's src/sampling/ code; every random number comes from a nump
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from ompl import base as ob
 
@@ -366,12 +368,17 @@ class StateSampler:
         """Near-sample within |N(0, std_dev)| of mean (Kautham leaves this unimplemented)."""
         return self.sample_uniform_near(mean, abs(self.rng.normal(0.0, std_dev)) + 1e-12)
 
-    def sample_center(self, center: np.ndarray, threshold: float) -> np.ndarray:
-        """Kautham's setCenterSample branch: a state at most U*threshold from center, toward a random draw."""
+    def sample_center(self, center: np.ndarray, threshold: float, metric=None) -> np.ndarray:
+        """Kautham's setCenterSample branch: a state at most U*threshold from center, toward a random draw.
+
+        metric(a, b) measures the draw's distance to center (default: OMPL's; Kautham's PRM bounce
+        measures it with KauthamConfigMetric).
+        """
+        dist_fn = self.layout.distance if metric is None else metric
         fraction = 1.0
         for trial in range(MAX_TRIALS):
             c, q = self.draw()
-            dist = self.layout.distance(q, center)
+            dist = dist_fn(q, center)
             if trial == 0:
                 fraction = min(1.0, self.rng.random() * threshold / dist) if dist > 0 else 1.0
             s = self.layout.interpolate(center, q, fraction)
@@ -379,6 +386,37 @@ class StateSampler:
                 return s
             fraction -= fraction / MAX_TRIALS
         return np.array(center, dtype=float)
+
+
+class KauthamConfigMetric:
+    """Kautham's WorkSpace::distanceBetweenSamples(CONFIGSPACE) between two conf rows.
+
+    The square root of the sum, over robots, of (rho_t x |position difference|)^2 and of
+    (link weight x joint difference)^2 with the raw link weights (not OMPL's rescaled ones).
+    Kautham's SE3Conf::getDistance2 sets the quaternion dot product to +-1 before its acos, so its
+    rotation term is always 0: kept, since it sets the step length of the PRM's bounce motions.
+    """
+
+    def __init__(self, layout: Layout):
+        self.pos = [(tuple(p.tolist()), float(rt)) for p, rt in zip(layout.pos_idx, layout.rho_t)]
+        self.joints = []
+        leaves = [leaf for leaf in layout.leaves if leaf.kind == "Rn"]
+        for leaf in leaves:
+            raw = np.asarray(layout.robots[leaf.robot].joint_weights, dtype=float).tolist()
+            self.joints.append((leaf.idx.tolist(), raw))
+
+    def __call__(self, a: np.ndarray, b: np.ndarray) -> float:
+        al = a.tolist() if isinstance(a, np.ndarray) else list(a)
+        bl = b.tolist() if isinstance(b, np.ndarray) else list(b)
+        s = 0.0
+        for (i, j, k), rt in self.pos:
+            dx, dy, dz = al[i] - bl[i], al[j] - bl[j], al[k] - bl[k]
+            s += rt * rt * (dx * dx + dy * dy + dz * dz)
+        for idx, w in self.joints:
+            for i, wi in zip(idx, w):
+                d = (al[i] - bl[i]) * wi
+                s += d * d
+        return math.sqrt(s)
 
 
 class ValidSampler:
