@@ -9,7 +9,7 @@ import pytest
 
 from kauthpy.errors import PlannerError
 from kauthpy.motion.problem import MotionProblem, RobotLayout
-from kauthpy.motion.space import (DEFAULT_CAPS, CheckCounter, Layout, MotionChecker, OmplSpace,
+from kauthpy.motion.space import (DEFAULT_CAPS, default_cap, CheckCounter, Layout, MotionChecker, OmplSpace,
                                   bisection_order, distance, edge_resolution, interpolate,
                                   segment_counts)
 from test_motion_toys import point2d
@@ -150,6 +150,7 @@ def test_default_resolution_is_never_coarser(rng_range):
         for (name, length), leaf in zip(d.leaf_lengths, lay.leaves):
             assert length <= k[name] + 1e-15
             assert length <= DEFAULT_CAPS[leaf.kind]
+            assert length <= default_cap(leaf)
 
 
 def test_bisection_order_visits_every_intermediate_once():
@@ -186,3 +187,13 @@ def test_problem_shape_errors():
         MotionProblem(p.robots, 2, p.controls_to_conf, p.is_valid, p.init, p.goal, frozen_controls=[True])
     with pytest.raises(PlannerError, match="se3_bounds"):
         RobotLayout("x", True)
+
+
+def test_r3_cap_scales_with_a_workspace_not_in_metres():
+    """A 485-unit workspace (Ele_hole) gets a 0.485 step, not 0.02; a metre-scale one keeps 0.02."""
+    from kauthpy.motion.space import Leaf
+    big = Leaf("b", "R3", 0, np.arange(3), 484.97)
+    small = Leaf("s", "R3", 0, np.arange(3), 6.4)
+    assert default_cap(big) == pytest.approx(0.48497)
+    assert default_cap(small) == DEFAULT_CAPS["R3"]
+    assert default_cap(Leaf("r", "SO3", 0, np.arange(4), 1.57)) == DEFAULT_CAPS["SO3"]

@@ -32,6 +32,16 @@ KAUTHAM_SEGMENT_COUNT = 5  # Kautham's _validSegmentCount: checks per Range step
 # units for R3 (2 cm), OMPL's SO3 arc, i.e. half the rotation angle (0.025 ~ 2.9 degrees of
 # rotation), and Euclidean radians/metres for a robot's joint vector (0.05).
 DEFAULT_CAPS = {"R3": 0.02, "SO3": 0.025, "Rn": 0.05}
+# Scenes not drawn in metres (Ele_hole and Table_Rooms span a few hundred units): the R3 cap grows
+# to this share of the R3 leaf's extent when that is larger, so it stays a few hundred steps across
+# the workspace (still 10x finer than Kautham's 1 %) instead of tens of thousands.
+R3_CAP_FRACTION = 0.001
+
+
+def default_cap(leaf: "Leaf") -> float:
+    """kauthpy's cap on a leaf's longest valid segment (the "default" resolution)."""
+    cap = DEFAULT_CAPS[leaf.kind]
+    return max(cap, R3_CAP_FRACTION * leaf.extent) if leaf.kind == "R3" else cap
 
 RESOLUTION_MODES = ("default", "kautham")
 ARRAY_EDGE = 6  # edges of more segments are interpolated and bounds-checked as one numpy array
@@ -393,7 +403,7 @@ def edge_resolution(layout: Layout, *, mode: str = "default", range_value: float
     documented Range/5 rule is undone by a stale re-application; see kautham-baseline.md).  As in
     OMPL the fraction is handed to every leaf subspace, each checking at fraction x its own extent.
     default: the same, with the Range/5 rule for every planner that has a Range, then each leaf's
-    length capped by DEFAULT_CAPS.
+    length capped by default_cap (DEFAULT_CAPS, the R3 one scaled up for workspaces not in metres).
     """
     if mode not in RESOLUTION_MODES:
         raise PlannerError(f"unknown resolution mode {mode!r}; valid: {', '.join(RESOLUTION_MODES)}")
@@ -410,7 +420,7 @@ def edge_resolution(layout: Layout, *, mode: str = "default", range_value: float
     for leaf in layout.leaves:
         length = frac * leaf.extent
         if mode == "default":
-            length = min(length, DEFAULT_CAPS[leaf.kind])
+            length = min(length, default_cap(leaf))
         leaves.append((leaf.name, length))
     return EdgeResolution(mode, frac, frac * ext, tuple(leaves), applied)
 
