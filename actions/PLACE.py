@@ -28,8 +28,7 @@ Two entry layouts:
 
 import numpy as np
 
-from kauthpy.builtin_actions._common import (axisymmetric, begin, keep_hand, pose7, require, robot_of, solve_ik,
-                                             where)
+from kauthpy.builtin_actions._common import (axisymmetric, begin, keep_hand, pose7, require, solve_ik, where)
 from kauthpy.model.se3 import axis_angle_quat, axis_rotation, pose_to_matrix
 from kauthpy.tamp.protocol import Action, ActionResult, Issue, Segment, WorldChange
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import re
 import sys
 import tempfile
 import time
@@ -25,13 +24,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from kauthpy.bench.runner import cpu_model, plan_benchmark, run_benchmark  # noqa: E402
+from kauthpy.bench.runner import plan_benchmark, run_benchmark  # noqa: E402
 
-from docsection import machine, write_section  # noqa: E402  (sibling module)
+from docsection import DOCS, machine, write_section  # noqa: E402  (sibling module)
 
 SHARED = ROOT.parent / "shared"
 SPASSAGE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Cube-sPassage_R2"
-DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Benchmark harness"
 DISTURBED = " (†)"
 
@@ -61,11 +59,22 @@ def _own_cpu() -> float:
     return t.user + t.system + t.children_user + t.children_system
 
 
+def _mark() -> tuple[float, float, float]:
+    return _machine_busy(), _own_cpu(), time.monotonic()
+
+
+def _others_since(mark: tuple[float, float, float]) -> float:
+    """Share of the machine's CPU that other processes used since `mark`."""
+    b0, o0, t0 = mark
+    seconds = max(time.monotonic() - t0, 1e-9)
+    return max(0.0, (_machine_busy() - b0 - (_own_cpu() - o0)) / (seconds * (os.cpu_count() or 1)))
+
+
 def foreign_share(seconds: float = 1.0) -> float:
     """Share of the machine's CPU that other processes use, sampled over `seconds`."""
-    b0, o0 = _machine_busy(), _own_cpu()
+    mark = _mark()
     time.sleep(seconds)
-    return max(0.0, (_machine_busy() - b0 - (_own_cpu() - o0)) / (seconds * (os.cpu_count() or 1)))
+    return _others_since(mark)
 
 
 def wait_quiet(limit: float, threshold: float = 0.15) -> float:
@@ -86,10 +95,9 @@ def measure(name: str, plan, folder: Path, repeat: int = 1, quiet: float = 0.0) 
         for k in range(repeat):
             if quiet:
                 wait_quiet(quiet)
-            b0, o0, t0 = _machine_busy(), _own_cpu(), time.monotonic()
+            mark = _mark()
             out = run_benchmark(plan, folder / f"{name}-j{jobs}-{k}", seed=1, jobs=jobs)
-            total = time.monotonic() - t0
-            others = max(0.0, (_machine_busy() - b0 - (_own_cpu() - o0)) / (total * (os.cpu_count() or 1)))
+            total, others = time.monotonic() - mark[2], _others_since(mark)
             m = {"wall": out.wall_time, "total": total, "call": out.call_time, "others": others,
                  "planner": out.planner_time, "ran": out.ran, "per_min": 60.0 * out.ran / out.wall_time}
             if best is None or (m["others"], m["wall"]) < (best["others"], best["wall"]):
@@ -105,7 +113,7 @@ def measure(name: str, plan, folder: Path, repeat: int = 1, quiet: float = 0.0) 
 
 def section(rows: list[dict], command: str, load: tuple[float, float, float]) -> str:
     lines = [HEADING, "",
-             f"Measured by `{command}` on {cpu_model()}. The machine is shared with other sessions; "
+             f"Measured by `{command}` on {machine()}. The machine is shared with other sessions; "
              "the last column is the share of its CPU that other processes took during the "
              "measurement (of several tries, the least disturbed one is kept; load average at the "
              f"start {load[0]:.2f}).", "",
@@ -131,8 +139,6 @@ def section(rows: list[dict], command: str, load: tuple[float, float, float]) ->
                   "on a quieter machine."]
     lines.append("")
     return "\n".join(lines) + "\n"
-
-
 
 
 def main(argv=None) -> int:

@@ -264,8 +264,6 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
     return "\n".join(lines) + "\n"
 
 
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--states", type=int, default=3000, help="states per workload (default 3000)")

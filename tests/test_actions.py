@@ -16,10 +16,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import kauthpy
 from kauthpy.errors import KauthpyError, MissingFileError
 from kauthpy.formats.tampconfig_xml import parse_tampconfig
-from kauthpy.tamp import (Action, ActionContext, ActionPluginError, ActionResult, ActionStatus,
+from kauthpy.tamp import (ActionContext, ActionPluginError, ActionResult, ActionStatus,
                           GroundAction, Motion, MotionService, Segment, WorldChange, WorldState,
                           action_search_path, builtin_dir, check_actions, check_plugin, load_actions,
                           run_plugin)

@@ -54,11 +54,6 @@ def _params(domain) -> dict[str, tuple[str, ...]]:
     return {a.name: tuple(p.name for p in a.parameters) for a in domain.actions}
 
 
-def _pybullet_world():
-    try:
-        import kauthpy.collision.pybullet_world  # noqa: F401
-    except ImportError as exc:                                       # pragma: no cover - not built yet
-        pytest.skip(f"kauthpy.collision.pybullet_world is not importable: {exc}")
 
 
 # --------------------------------------------------------------------------- the problem and the models
@@ -176,14 +171,12 @@ def test_arm_sets_pin_the_base_where_the_moves_put_it(tool):
 
 @pytest.mark.parametrize("name", list(TAMPCONFIGS))
 def test_every_entry_is_collision_free_in_its_scene(tool, name):
-    _pybullet_world()
     lines = []
     assert tool.verify([TAMPCONFIGS[name]], log=lines.append), "\n".join(l for l in lines if "FAIL" in l)
     assert sum(l.lstrip().startswith("ok") for l in lines) == sum(ENTRY_COUNTS.values()) + 1
 
 
 def test_the_problems_own_query_plans():
-    _pybullet_world()
     from kauthpy.planning import plan
     out = plan(load_problem(PROBLEM), seed=1, time_limit=10)
     assert out.solved
@@ -243,7 +236,6 @@ def test_domain_keeps_the_seeds_actions_and_predicates(domain):
 @pytest.mark.parametrize("name", list(TAMPCONFIGS))
 def test_reference_refinement_of_the_plan(tool, name):
     """Every motion of every step of the Fast Downward plan, planned with the problem's planner (2 seeds)."""
-    _pybullet_world()
     if "fast-downward" not in _planners():
         pytest.skip("fast-downward is not installed")
     assert tool.simulate([TAMPCONFIGS[name]], 2, "fast-downward", log=lambda *_: None)

@@ -13,7 +13,6 @@ import pytest
 
 from kauthpy.cli.main import main
 from kauthpy.formats.taskfile_xml import Segment, TaskFile, read_taskfile, write_taskfile
-from kauthpy.tamp.pipeline import solve_tamp
 from kauthpy.tamp.replay import replay_file
 
 ROOT = Path(__file__).resolve().parents[1]

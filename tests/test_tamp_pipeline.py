@@ -16,7 +16,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kauthpy.formats.taskfile_xml import read_taskfile
 from kauthpy.model.problem import load_problem
 from kauthpy.tamp.motion_service import KauthpyMotionService, link_frame
 from kauthpy.tamp.pipeline import TampNoSolution, solve_tamp

@@ -262,25 +262,22 @@ class ReducedMotionValidator(ob.MotionValidator):
         self.checker = checker
         self.known: dict[bytes, np.ndarray] = {}   # states proved valid (tree nodes) -> their conf rows
 
-    def _row(self, state) -> tuple[bytes, np.ndarray | None]:
+    def _row(self, state) -> tuple[bytes, np.ndarray, bool]:
+        """(key, full conf row, proved valid before) of a reduced state."""
         rsp = self.rsp
         rsp._ser(rsp._cap, state)
         key = rsp.buf.tobytes()
-        return key, self.known.get(key)
+        row = self.known.get(key)
+        if row is not None:
+            return key, row, True
+        row = rsp.exact.get(key)
+        return key, (rsp.red.conf(rsp.buf) if row is None else row), False
 
     def checkMotion(self, s1, s2, *last):
         if last:
             raise PlannerError("the reduced space does not answer checkMotion with a last valid state")
-        red, buf = self.rsp.red, self.rsp.buf
-        key1, a = self._row(s1)
-        if a is None:
-            a = self.rsp.exact.get(key1)
-            a = red.conf(buf) if a is None else a
-        key2, b = self._row(s2)
-        end_known = b is not None
-        if b is None:
-            b = self.rsp.exact.get(key2)
-            b = red.conf(buf) if b is None else b
+        key1, a, _ = self._row(s1)
+        key2, b, end_known = self._row(s2)
         ok = self.checker.check_motion(a, b, check_end=not end_known)
         if ok:
             self.known[key1] = a

@@ -22,18 +22,17 @@ import copy
 import logging
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..errors import ControlError, KauthpyError, QueryError
+from ..errors import ControlError, QueryError
 from ..formats.controls_xml import parse_controls
 from ..model.controls import ControlSet, from_spec
 from ..model.problem import Problem
-from ..model.se3 import (axis_angle_from_quat, axis_angle_quat, matrix_to_quat, pose_to_matrix,
-                         quat_to_matrix, transform)
+from ..model.se3 import axis_angle_from_quat, axis_angle_quat, matrix_to_quat, pose_to_matrix
 from .protocol import Controls, Motion, WorldState
 
 log = logging.getLogger("kauthpy.tamp")

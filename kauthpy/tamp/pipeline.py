@@ -32,11 +32,11 @@ from ..errors import KauthpyError, NoSolutionError
 from ..formats.tampconfig_xml import EntryMatchError, TampConfigSpec, check_tampconfig, parse_tampconfig
 from ..formats.taskfile_xml import ObjectPose, TaskFile, taskfile_to_string
 from ..model.se3 import pose_to_matrix
-from .actions import ActionPluginError, ActionRegistry, action_search_path, check_actions, load_actions, run_plugin
+from .actions import ActionRegistry, action_search_path, check_actions, load_actions, run_plugin
 from .motion_service import (KauthpyMotionService, axis_angle_pose, conf_width, flags_of, layouts_for_width,
                              link_frame, physical_key, pose_to_matrix_from, quat_pose, stage)
 from .protocol import ActionContext, ActionResult, ActionStatus, GroundAction, Segment, WorldState
-from .replay import JUMP_TOLERANCE, ReplayReport, flags_of_file, replay_task
+from .replay import JUMP_TOLERANCE, ReplayReport, replay_task
 
 log = logging.getLogger("kauthpy.tamp")
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import sys
 
-from ...errors import KauthpyError, NoSolutionError
+from ...errors import NoSolutionError
 from ..options import add_json, add_models
 
 
