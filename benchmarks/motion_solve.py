@@ -68,7 +68,7 @@ NOTES = [
     "scaled so that distances, Range steps and interpolation equal the full space's; uniform sampling "
     "of its box is Kautham's control-set sampler), with states and edges still decided by kauthpy's "
     "MotionChecker on full conf rows through a Python MotionValidator; `kauthpy` is the Python port "
-    "(problems whose map is not separable, e.g. the TX90's base, and planners without a C++ "
+    "(problems whose map is not separable, e.g. Ele_hole's rotating base, and planners without a C++ "
     "counterpart in the wheel, e.g. LazyRRT). Validated: solved runs whose final path passed "
     "kauthpy.motion.validate at the planner's resolution.",
     "Where the time goes: a collision check is pybullet's detection pass, its contact list and the "

@@ -25,10 +25,10 @@ MODELS = SHARED / "kautham-demos" / "demos" / "models"
 pytestmark = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 
 SPASSAGE = "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml"
+TX90 = "TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml"   # base turned by pi
 REDUCIBLE = {SPASSAGE: 2, "UR5/ur5_table.xml": 6, "chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml": 14,
-             "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml": 8}
-NOT_REDUCIBLE = {"TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml": "depends on 2 controls",
-                 "Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml": "rotates the base"}
+             "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml": 8, TX90: 8}
+NOT_REDUCIBLE = {"Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml": "rotates the base"}
 
 
 @pytest.fixture(scope="module")
@@ -64,6 +64,8 @@ def test_reduced_map_metric_and_segment_counts_equal_the_full_space(name, loaded
     assert not isinstance(red, str), red
     assert red.dim == REDUCIBLE[name]
     rsp = ReducedSpace(red)
+    # the TX90's Home turns its base by 3.1415926536: a 1e-11 coupling kept in the map, not the metric
+    rel = 1e-12 if red.minor is None else 1e-9
     rng = np.random.default_rng(4)
     rows, zs = [], []
     while len(rows) < 60:
@@ -87,7 +89,7 @@ def test_reduced_map_metric_and_segment_counts_equal_the_full_space(name, loaded
     lengths = [0.05] * len(lay.leaves)
     for i in range(len(rows) - 1):
         a, b = rows[i], rows[i + 1]
-        assert rsp.space.distance(states[i], states[i + 1]) == pytest.approx(lay.distance(a, b), rel=1e-12)
+        assert rsp.space.distance(states[i], states[i + 1]) == pytest.approx(lay.distance(a, b), rel=rel)
         mid = rsp.si.allocState()
         rsp.space.interpolate(states[i], states[i + 1], 0.3, mid)
         assert np.allclose(rsp.conf(mid), lay.interpolate(a, b, 0.3), rtol=0, atol=1e-12)
@@ -97,7 +99,7 @@ def test_reduced_map_metric_and_segment_counts_equal_the_full_space(name, loaded
         for leaf in red.leaves:
             n = len(leaf.controls)
             li = [x.name for x in lay.leaves].index(leaf.name)
-            assert np.linalg.norm(zs[i][k:k + n] - zs[i + 1][k:k + n]) == pytest.approx(full[li], rel=1e-12)
+            assert np.linalg.norm(zs[i][k:k + n] - zs[i + 1][k:k + n]) == pytest.approx(full[li], rel=rel)
             k += n
         assert lay.segment_count(a, b, lengths) >= 1
 
@@ -136,6 +138,20 @@ def test_backend_choice(loaded):
         solve(mp, "omplPRM", {}, seed=1, time_limit=0.1, backend="native")
     with pytest.raises(PlannerError, match="backend must be"):
         solve(mp, pr.planner.name, params, seed=1, backend="fast")
-    _, _, tx = loaded("TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml")
+    _, _, ele = loaded("Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml")
     with pytest.raises(PlannerError, match="no reduced-space OMPL planner"):
-        solve(tx, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native")
+        solve(ele, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native")
+
+
+def test_weak_coupling_of_a_rounded_rotation_stays_in_the_map(loaded):
+    """The TX90's base turned by 3.1415926536 couples x to the Y control by sin(pi) ~ 1e-11."""
+    _, _, mp = loaded(TX90)
+    red = reduce_problem(mp, Layout(mp.robots))
+    assert red.minor is not None
+    assert 0 < np.abs(red.minor).max() < 1e-9 * np.abs(red.coef).max()
+    lo, hi = np.full(mp.num_controls, 0.5), np.full(mp.num_controls, 0.5)
+    lo[1], hi[1] = 0.1, 0.9                # the Y control alone
+    qlo, qhi = mp.controls_to_conf(lo), mp.controls_to_conf(hi)
+    assert 0 < abs(qhi[0] - qlo[0]) < 1e-9  # Kautham's x moves (by ~1e-11) with Y ...
+    for c, q in ((lo, qlo), (hi, qhi)):     # ... and so does the reduced map's
+        assert red.conf(red.scales * c[red.controls])[0] == pytest.approx(q[0], abs=1e-15)

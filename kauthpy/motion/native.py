@@ -2,9 +2,10 @@
 
 The ompl 2.0.1 wheel cannot give a C++ planner Kautham's control-space state sampler (no
 StateSpace.setStateSamplerAllocator).  When the control map is axis-separable affine, it does not
-need to: every conf coordinate that varies is a + g * c_k of exactly one control c_k, every base
-rotation is fixed, and every parameter Kautham's getwithinbounds tests depends on one control at
-most.  Kautham's sampler (uniform controls, redrawn until within bounds) is then uniform on a box
+need to: every conf coordinate that varies is a + g * c_k of exactly one control c_k (up to a
+coupling below COUPLING relative, the rounding of a base turned by 3.1415926536, which the conf map
+keeps and the metric leaves out), every base rotation is fixed, and every parameter Kautham's
+getwithinbounds tests depends on one control at most.  Kautham's sampler (uniform controls, redrawn until within bounds) is then uniform on a box
 of controls, and that box, scaled per control, is a RealVectorStateSpace whose uniform sampler
 draws the same distribution.  The scaling makes the metric exact: each reduced leaf mirrors one
 leaf of the full space (a robot's R3 or R^n part, with its compound weight), and control k's
@@ -35,6 +36,7 @@ BACKEND = "ompl-reduced"
 NATIVE_CLASSES = {"omplRRTConnect": "RRTConnect", "omplRRT": "RRT"}
 MIN_ACCEPTANCE = 0.1   # below it Kautham's 100 draws could run out (0.9^100 ~ 3e-5): keep Python
 ZERO = 1e-12           # conf coefficients this small (relative) are rounding of a rotation, not a control
+COUPLING = 1e-9        # a second control this weak on a conf number (relative) is a rotation's rounding
 
 
 @dataclass(frozen=True)
@@ -53,10 +55,12 @@ class Reduction:
     """Reduced coordinates z <-> full conf rows q = a + coef * z[src] (an exact affine map)."""
 
     def __init__(self, layout: Layout, base: np.ndarray, cols: np.ndarray, src: np.ndarray,
-                 coef: np.ndarray, leaves: list[ReducedLeaf], acceptance: float):
+                 coef: np.ndarray, leaves: list[ReducedLeaf], acceptance: float,
+                 minor: np.ndarray | None = None):
         self.layout = layout
         self.base = base
         self.cols, self.src, self.coef = cols, src, coef
+        self.minor = minor          # (conf, reduced) matrix of the weak couplings, None without any
         self.leaves = leaves
         self.acceptance = acceptance
         self.dim = sum(len(leaf.controls) for leaf in leaves)
@@ -73,6 +77,8 @@ class Reduction:
         """Full conf row of reduced coordinates z."""
         q = self.base.copy()
         q[self.cols] += self.coef * z[self.src]
+        if self.minor is not None:
+            q += self.minor @ z
         return q
 
     def reduced(self, q: np.ndarray) -> np.ndarray:
@@ -154,6 +160,15 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
     by_col: dict[int, list] = {}
     for c, k, g in terms:
         by_col.setdefault(c, []).append((k, g))
+    # a rotation by pi written as 3.1415926536 leaves sin = 1e-11: x then depends on Y 1e-11 as much
+    # as on X.  Such a coupling stays in the exact conf map and out of the metric (which it would
+    # change by less than COUPLING relative)
+    weak: list[tuple[int, int, float]] = []
+    for c, v in by_col.items():
+        strong = max(abs(g) for _, g in v)
+        weak += [(c, k, g) for k, g in v if abs(g) <= COUPLING * strong]
+        v[:] = [(k, g) for k, g in v if abs(g) > COUPLING * strong]
+    terms = [(c, k, g) for c, v in by_col.items() for k, g in v]
     if any(len(v) > 1 for v in by_col.values()):
         c = next(c for c, v in by_col.items() if len(v) > 1)
         return f"conf number {c} depends on {len(by_col[c])} controls"
@@ -185,6 +200,7 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
                 return f"control {k} moves two parts of the space ({layout.leaves[owners[k]].name}, " \
                        f"{layout.leaves[li].name})"
     leaves, cols, src, coef = [], [], [], []
+    scale_of: dict[int, tuple[int, float]] = {}     # control -> (reduced coordinate, scale)
     j = 0                                           # index of the next reduced coordinate
     for li in sorted(controls):
         leaf = layout.leaves[li]
@@ -200,11 +216,19 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
                 src.append(j)
                 coef.append(g / s)
             scales.append(s)
+            scale_of[k] = (j, s)
             j += 1
         leaves.append(ReducedLeaf(leaf.name, tuple(ks), tuple(scales),
                                   tuple(float(lo_c[k]) for k in ks), tuple(float(hi_c[k]) for k in ks), weight))
+    minor = None
+    if any(k in scale_of for _, k, _ in weak):
+        minor = np.zeros((layout.dim, j))
+        for c, k, g in weak:
+            if k in scale_of:
+                jk, s = scale_of[k]
+                minor[c, jk] += g / s
     return Reduction(layout, base, np.array(cols, np.intp), np.array(src, np.intp), np.array(coef),
-                     leaves, acceptance)
+                     leaves, acceptance, minor)
 
 
 class ReducedSpace:
