@@ -155,3 +155,36 @@ def test_weak_coupling_of_a_rounded_rotation_stays_in_the_map(loaded):
     assert 0 < abs(qhi[0] - qlo[0]) < 1e-9  # Kautham's x moves (by ~1e-11) with Y ...
     for c, q in ((lo, qlo), (hi, qhi)):     # ... and so does the reduced map's
         assert red.conf(red.scales * c[red.controls])[0] == pytest.approx(q[0], abs=1e-15)
+
+
+@pytest.mark.parametrize("name", sorted(REDUCIBLE))
+def test_hot_path_rows_and_segment_counts_are_the_full_spaces(name, loaded):
+    """conf_list gives conf()'s numbers bit for bit, and OMPL's validSegmentCount on reduced states
+    (leaves given the full leaves' lengths) is Layout.segment_count on the full rows."""
+    _, _, mp = loaded(name)
+    lay = Layout(mp.robots)
+    red = reduce_problem(mp, lay)
+    lengths = {leaf.name: 0.013 * (k + 1) for k, leaf in enumerate(lay.leaves)}
+    rsp = ReducedSpace(red, lengths)
+    rsp.space.setup()
+    leaf_lengths = [lengths[leaf.name] for leaf in lay.leaves]
+    rng = np.random.default_rng(7)
+    low, high = rsp.low, rsp.high
+    prev, prev_state = None, None
+    agree = 0
+    for i in range(200):
+        z = low + (high - low) * rng.random(red.dim)
+        if i % 3 and prev is not None:      # short edges too, where counts are small
+            z = prev + (z - prev) * rng.random() * 0.2
+        q = red.conf(z)
+        assert red.conf_list(z.tolist()) == q.tolist()
+        s = rsp.si.allocState()
+        rsp.buf[:] = z
+        rsp._deser(s, rsp._cap)
+        if prev is not None:
+            n_full = lay.segment_count(red.conf(prev), q, leaf_lengths)
+            n_red = rsp.space.validSegmentCount(prev_state, s)
+            assert abs(n_full - n_red) <= (0 if red.minor is None else 1)
+            agree += n_full == n_red
+        prev, prev_state = z, s
+    assert agree >= 198

@@ -72,6 +72,10 @@ class Reduction:
             if j not in pick or abs(g) > abs(coef[pick[j]]):
                 pick[j] = i
         self._inv = np.array([pick[j] for j in range(self.dim)], dtype=np.intp)
+        self._base_py = base.tolist()
+        self._terms_py = list(zip(cols.tolist(), src.tolist(), coef.tolist()))
+        if minor is not None:
+            self._terms_py += [(int(c), int(j), float(minor[c, j])) for c, j in zip(*np.nonzero(minor))]
 
     def conf(self, z: np.ndarray) -> np.ndarray:
         """Full conf row of reduced coordinates z."""
@@ -79,6 +83,13 @@ class Reduction:
         q[self.cols] += self.coef * z[self.src]
         if self.minor is not None:
             q += self.minor @ z
+        return q
+
+    def conf_list(self, zl: list) -> list:
+        """conf() on Python lists (the hot path: the same operations, the same numbers)."""
+        q = self._base_py.copy()
+        for c, j, g in self._terms_py:
+            q[c] += g * zl[j]
         return q
 
     def reduced(self, q: np.ndarray) -> np.ndarray:
@@ -234,7 +245,7 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
 class ReducedSpace:
     """The OMPL space of a Reduction: RealVector leaves (weighted compound), box bounds, a codec."""
 
-    def __init__(self, red: Reduction):
+    def __init__(self, red: Reduction, lengths: dict[str, float] | None = None):
         self.red = red
         spaces = []
         for leaf in red.leaves:
@@ -253,6 +264,13 @@ class ReducedSpace:
             for rv, leaf in zip(spaces, red.leaves):
                 self.space.addSubspace(rv, float(leaf.weight))
         self._keep = spaces
+        if lengths is not None:
+            # each leaf's longest valid segment is its full leaf's: once the space is set up (by
+            # SimpleSetup.setup; an earlier setup() would draw one more random projection and shift
+            # OMPL's RNG stream), OMPL's validSegmentCount on reduced states is the full space's
+            for rv, leaf in zip(spaces, red.leaves):
+                extent = rv.getMaximumExtent()
+                rv.setLongestValidSegmentFraction(lengths[leaf.name] / extent if extent > 0 else 1.0)
         self.si = ob.SpaceInformation(self.space)
         self.low = np.array([s * lo for leaf in red.leaves for s, lo in zip(leaf.scales, leaf.low)])
         self.high = np.array([s * hi for leaf in red.leaves for s, hi in zip(leaf.scales, leaf.high)])
@@ -278,16 +296,21 @@ class ReducedSpace:
 
 
 class ReducedMotionValidator(ob.MotionValidator):
-    """checkMotion on reduced states = kauthpy's MotionChecker on the full conf rows."""
+    """checkMotion on reduced states = kauthpy's MotionChecker on the full conf rows.
+
+    Rows travel as Python lists (conf_list), tree nodes' rows are kept, and the segment count is
+    OMPL's own validSegmentCount on the reduced states (ReducedSpace with the full leaves' lengths).
+    """
 
     def __init__(self, si: ob.SpaceInformation, rsp: ReducedSpace, checker: MotionChecker):
         super().__init__(si)
         self.rsp = rsp
         self.checker = checker
-        self.known: dict[bytes, np.ndarray] = {}   # states proved valid (tree nodes) -> their conf rows
+        self.known: dict[bytes, list] = {}         # states proved valid (tree nodes) -> their conf rows
+        self._count = rsp.space.validSegmentCount
 
-    def _row(self, state) -> tuple[bytes, np.ndarray, bool]:
-        """(key, full conf row, proved valid before) of a reduced state."""
+    def _row(self, state) -> tuple[bytes, list, bool]:
+        """(key, full conf row as a list, proved valid before) of a reduced state."""
         rsp = self.rsp
         rsp._ser(rsp._cap, state)
         key = rsp.buf.tobytes()
@@ -295,18 +318,21 @@ class ReducedMotionValidator(ob.MotionValidator):
         if row is not None:
             return key, row, True
         row = rsp.exact.get(key)
-        return key, (rsp.red.conf(rsp.buf) if row is None else row), False
+        return key, (rsp.red.conf_list(rsp.buf.tolist()) if row is None else row.tolist()), False
 
     def checkMotion(self, s1, s2, *last):
         if last:
             raise PlannerError("the reduced space does not answer checkMotion with a last valid state")
         key1, a, _ = self._row(s1)
         key2, b, end_known = self._row(s2)
-        ok = self.checker.check_motion(a, b, check_end=not end_known)
-        if ok:
-            self.known[key1] = a
-            self.known[key2] = b
-        return ok
+        chk = self.checker
+        if not end_known and not chk.valid_list(b):
+            return False
+        if not chk.interior_valid(a, b, self._count(s1, s2)):
+            return False
+        self.known[key1] = a
+        self.known[key2] = b
+        return True
 
 
 def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter):
@@ -315,17 +341,17 @@ def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter
     It holds what it needs, not `rsp`, whose SpaceInformation holds it: a cycle through C++ that
     Python's GC cannot see would leak the space (see space.ompl_validity_fn).
     """
-    satisfies, ser, cap, buf, red, exact = (rsp.space.satisfiesBounds, rsp._ser, rsp._cap, rsp.buf, rsp.red,
-                                            rsp.exact)
-    valid = checker.valid
+    satisfies, ser, cap, buf, conf_list, exact = (rsp.space.satisfiesBounds, rsp._ser, rsp._cap, rsp.buf,
+                                                  rsp.red.conf_list, rsp.exact)
+    valid = checker.valid_list
 
     def check(state) -> bool:
         if not satisfies(state):
             counter.calls += 1
             return False
         ser(cap, state)
-        q = exact.get(buf.tobytes())
-        return valid(red.conf(buf) if q is None else q.copy())
+        q = exact.get(buf.tobytes()) if exact else None
+        return valid(conf_list(buf.tolist()) if q is None else q.tolist())
 
     check._buf = buf  # keep the capsule's memory alive with the callback
     return check
@@ -346,7 +372,7 @@ class NativeOutcome:
 def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem: MotionProblem,
                layout: Layout, checker: MotionChecker, counter: CheckCounter) -> NativeOutcome:
     """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
-    rsp = ReducedSpace(red)
+    rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)})
     si = rsp.si
     mv = ReducedMotionValidator(si, rsp, checker)
     si.setStateValidityChecker(validity_fn(rsp, checker, counter))
@@ -354,7 +380,7 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
     ss = og.SimpleSetup(si)
     start, goal = rsp.state(problem.init), rsp.state(problem.goal)
     ss.setStartAndGoalStates(start, goal)
-    mv.known.update({k: v.copy() for k, v in rsp.exact.items()})
+    mv.known.update({k: v.tolist() for k, v in rsp.exact.items()})
     cls = NATIVE_CLASSES[planner_name]
     planner = getattr(og, cls)(si)
     rng = float(p.get("Range") or 0.0)

@@ -600,6 +600,11 @@ class MotionChecker:
         self.counter.calls += 1
         return self.layout.in_bounds_list(q.tolist()) and bool(self.is_valid(q))
 
+    def valid_list(self, ql: list) -> bool:
+        """valid() of a conf row given as a Python list of floats."""
+        self.counter.calls += 1
+        return self.layout.in_bounds_list(ql) and bool(self.is_valid(ql))
+
     def segment_count(self, a: np.ndarray, b: np.ndarray) -> int:
         """OMPL validSegmentCount(a, b)."""
         return self.layout.segment_count(a, b, self._lengths_py)
@@ -653,14 +658,17 @@ class MotionChecker:
         if check_end and not self.valid(b):
             return False
         al, bl = a.tolist(), b.tolist()
-        nd = self.layout.segment_count(al, bl, self._lengths_py)
+        return self.interior_valid(al, bl, self.layout.segment_count(al, bl, self._lengths_py))
+
+    def interior_valid(self, al: list, bl: list, nd: int) -> bool:
+        """The interior states of an edge of nd segments (rows as lists), in OMPL's bisection order."""
         if nd < 2:
             return True
         ts = self._orders.get(nd)
         if ts is None:
             ts = self._orders[nd] = [k / nd for k in bisection_order(nd)]
         if nd > ARRAY_EDGE:
-            return self._rows_valid(self.layout.interp_array(a, b, ts))
+            return self._rows_valid(self.layout.interp_array(np.array(al), np.array(bl), ts))
         return self._rows_valid(self.layout.interp_lists(al, bl, ts))
 
     def last_valid(self, a: np.ndarray, b: np.ndarray) -> tuple[bool, float]:
