@@ -64,7 +64,8 @@ def workloads(problem, n: int, seed: int = 1) -> dict[str, np.ndarray]:
 
 
 class NaiveChecker:
-    """The textbook loop: one resetJointState per joint, one getClosestPoints per pair, first hit wins."""
+    """The textbook loop: one resetJointState per joint, one getClosestPoints per pair, first hit wins
+    (on exact hulls: the world's exact copy of a robot whose pieces it simplified)."""
 
     def __init__(self, world: PybulletWorld):
         self.world = world
@@ -78,33 +79,33 @@ class NaiveChecker:
                      if links[b].parent != a]
             self.robots.append((rob, pairs))
         self.obstacles = obstacles
-        self.limit_obstacle = world.touch - world._margin[world._robots[0].body]
-        self.limit_self = world.touch - 2 * world._margin[world._robots[0].body]
+        self.limit = lambda a, b, la, lb: world.touch - world._exact_margin(a, la) - world._exact_margin(b, lb)
+        self.exact = lambda body: world._exact_of.get(body, body)
 
     def is_valid(self, row) -> bool:
-        p, cid = self.p, self.cid
+        p, cid, exact = self.p, self.cid, self.exact
         values = list(row)
         for rob, pairs in self.robots:
-            s = rob.start
+            s, body = rob.start, exact(rob.body)
             if rob.se3:
-                p.resetBasePositionAndOrientation(rob.body, values[s:s + 3], values[s + 3:s + 7],
-                                                  physicsClientId=cid)
+                p.resetBasePositionAndOrientation(body, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
             for j, c in zip(rob.joints, rob.columns):
-                p.resetJointState(rob.body, j, values[c], physicsClientId=cid)
+                p.resetJointState(body, j, values[c], physicsClientId=cid)
         bodies = self.robots
         for i, (rob, pairs) in enumerate(bodies):
+            body = exact(rob.body)
             for ob in self.obstacles:
                 for la in [-1] + rob.index_of[1:]:
-                    for pt in p.getClosestPoints(rob.body, ob, 0.0, la, -1, physicsClientId=cid):
-                        if pt[8] <= self.limit_obstacle:
+                    for pt in p.getClosestPoints(body, ob, 0.0, la, -1, physicsClientId=cid):
+                        if pt[8] <= self.limit(rob.body, ob, la, -1):
                             return False
             for other, _ in bodies[:i]:
-                for pt in p.getClosestPoints(rob.body, other.body, 0.0, physicsClientId=cid):
-                    if pt[8] <= self.limit_self:
+                for pt in p.getClosestPoints(body, exact(other.body), 0.0, physicsClientId=cid):
+                    if pt[8] <= self.limit(rob.body, other.body, pt[3], pt[4]):
                         return False
             for la, lb in pairs:
-                for pt in p.getClosestPoints(rob.body, rob.body, 0.0, la, lb, physicsClientId=cid):
-                    if pt[8] <= self.limit_self:
+                for pt in p.getClosestPoints(body, body, 0.0, la, lb, physicsClientId=cid):
+                    if pt[8] <= self.limit(rob.body, rob.body, la, lb):
                         return False
         return True
 

@@ -256,18 +256,22 @@ def test_verdicts_equal_fresh_pairwise_queries(problem, cache):
     with _world(loaded, cache) as world:
         p, cid = world._p, world._cid
 
+        def touching(a, b, *links) -> bool:
+            """A fresh query on exact hulls (the copies of robots whose pieces were simplified)."""
+            world._sync_exact()
+            ea, eb = world._exact_of.get(a, a), world._exact_of.get(b, b)
+            return any(pt[8] <= world.touch - world._exact_margin(a, pt[3]) - world._exact_margin(b, pt[4])
+                       for pt in p.getClosestPoints(ea, eb, 0.0, *links, physicsClientId=cid))
+
         def fresh() -> bool:
             for rob in world._robots:
                 for other in world._owner:
-                    if other != rob.body and any(pt[8] <= world._limit(rob.body, other) for pt in
-                                                 p.getClosestPoints(rob.body, other, 0.0, physicsClientId=cid)):
+                    if other != rob.body and touching(rob.body, other):
                         return False
                 links = rob.model.links
                 for b in range(2, len(links)):
                     for a in range(b - 1):
-                        if links[b].parent != a and any(
-                                pt[8] <= world._limit(rob.body, rob.body) for pt in p.getClosestPoints(
-                                    rob.body, rob.body, 0.0, rob.pyb(a), rob.pyb(b), physicsClientId=cid)):
+                        if links[b].parent != a and touching(rob.body, rob.body, rob.pyb(a), rob.pyb(b)):
                             return False
             return True
 

@@ -28,33 +28,40 @@ def cache(tmp_path_factory) -> Path:
 
 
 def fresh_verdict(world: PybulletWorld, row) -> bool:
-    """Stateless verdict: fresh queries of every robot-obstacle, robot-robot and checked self pair."""
+    """Stateless verdict: fresh queries of every robot-obstacle, robot-robot and checked self pair,
+    on exact hulls (the copies of robots whose pieces were simplified)."""
     world.set_conf(row)
+    world._sync_exact()
     p, cid = world._p, world._cid
+    exact = world._exact_of
+
+    def points(a, b, *links):
+        return p.getClosestPoints(exact.get(a, a), exact.get(b, b), 0.0, *links, physicsClientId=cid)
+
+    def limit(a, b, pt):
+        return world.touch - world._exact_margin(a, pt[3]) - world._exact_margin(b, pt[4])
+
     holding = {(a.body, world._robots[a.robot].body): world._robots[a.robot].pyb(a.link)
                for a in world._attached.values() if a.body >= 0}
     for rob in world._robots:
         for other, (kind, _) in world._owner.items():
             if other == rob.body:
                 continue
-            limit = world._limit(rob.body, other)
             skip = holding.get((other, rob.body))
-            for pt in p.getClosestPoints(rob.body, other, 0.0, physicsClientId=cid):
-                if pt[8] <= limit and not (skip is not None and pt[3] == skip):
+            for pt in points(rob.body, other):
+                if pt[8] <= limit(rob.body, other, pt) and not (skip is not None and pt[3] == skip):
                     return False
         links = rob.model.links
-        limit = world._limit(rob.body, rob.body)
         for b in range(2, len(links)):
             for a in range(b - 1):
-                if links[b].parent != a and any(pt[8] <= limit for pt in p.getClosestPoints(
-                        rob.body, rob.body, 0.0, rob.pyb(a), rob.pyb(b), physicsClientId=cid)):
+                if links[b].parent != a and any(pt[8] <= limit(rob.body, rob.body, pt)
+                                                for pt in points(rob.body, rob.body, rob.pyb(a), rob.pyb(b))):
                     return False
     for att in world._attached.values():
         if att.body < 0:
             continue
         for other, (kind, _) in world._owner.items():
-            if kind == "obstacle" and any(pt[8] <= world._limit(att.body, other) for pt in
-                                          p.getClosestPoints(att.body, other, 0.0, physicsClientId=cid)):
+            if kind == "obstacle" and any(pt[8] <= limit(att.body, other, pt) for pt in points(att.body, other)):
                 return False
     return not world._always
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
+from scipy.spatial import ConvexHull, QhullError
 
 from ..errors import MeshError, ModelError
 from ..geometry import meshes
@@ -17,7 +18,10 @@ from ..geometry.meshes import load_mesh, primitive_mesh
 from ..model.robot import Geometry, Link
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
-CACHE_VERSION = "1"         # bump when the way pieces are computed changes
+CACHE_VERSION = "2"         # bump when the way pieces are computed changes
+TOLERANCE = 5e-4            # metres a convex piece may lose when simplified (the world adds them back)
+SIMPLIFY_MIN = 64           # pieces with more hull vertices than this are simplified
+_DEVIATION = "# kauthpy deviation "   # first line of a link's .obj: how much its pieces were simplified
 
 Piece = tuple[np.ndarray, np.ndarray]          # (k, 3) vertices, (m, 3) faces, in the link frame
 
@@ -62,11 +66,16 @@ class HullCache:
     mesh geometry. URDF primitives are always one hull (they are convex).
     """
 
-    def __init__(self, cache_dir: str | Path | None = None, decompose: str = "parts"):
+    def __init__(self, cache_dir: str | Path | None = None, decompose: str = "parts",
+                 tolerance: float = TOLERANCE):
         if decompose not in DECOMPOSITIONS:
             raise ModelError(f"unknown convex decomposition '{decompose}' (choose one of "
                              f"{', '.join(DECOMPOSITIONS)})")
+        if not 0.0 <= tolerance < 1e-3:
+            raise ModelError(f"hull simplification tolerance must be in [0, 0.001) m, found {tolerance}")
         self.decompose = decompose
+        self.tolerance = float(tolerance)
+        self._deviation: dict[Path, float] = {}
         self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
         try:
             self.dir.mkdir(parents=True, exist_ok=True)
@@ -76,14 +85,35 @@ class HullCache:
         except OSError:
             self.dir = Path(tempfile.mkdtemp(prefix="kauthpy-collision-"))
 
-    def link_obj(self, link: Link) -> Path | None:
-        """The .obj file of a link's convex pieces (computed on first use), or None if it has none."""
-        path = self.dir / f"link-{self._key(link)}.obj"
+    def link_obj(self, link: Link, exact: bool = False) -> Path | None:
+        """The .obj file of a link's convex pieces (computed on first use), or None if it has none.
+
+        Pieces of many vertices are simplified within `tolerance` (see `deviation`), unless exact.
+        """
+        tolerance = 0.0 if exact else self.tolerance
+        path = self.dir / f"link-{self._key(link, tolerance)}.obj"
         if path.is_file():
             return path if path.stat().st_size else None
         pieces = self._compute(link)
-        _write_obj(path, pieces)
+        deviation = 0.0
+        if tolerance > 0:
+            simplified = [_simplify(p, tolerance) for p in pieces]
+            pieces = [p for p, _ in simplified]
+            deviation = max((d for _, d in simplified), default=0.0)
+        _write_obj(path, pieces, f"{_DEVIATION}{deviation!r}" if deviation > 0 else None)
         return path if pieces else None
+
+    def deviation(self, link: Link) -> float:
+        """How far (metres) the link's convex pieces may lie inside its exact hulls (0: not simplified)."""
+        path = self.link_obj(link)
+        if path is None:
+            return 0.0
+        d = self._deviation.get(path)
+        if d is None:
+            with open(path) as fh:
+                first = fh.readline()
+            d = self._deviation[path] = float(first[len(_DEVIATION):]) if first.startswith(_DEVIATION) else 0.0
+        return d
 
     def pieces(self, link: Link) -> list[Piece]:
         """Convex pieces (vertices, hull faces) of a link's collision geometry, in the link frame."""
@@ -101,9 +131,9 @@ class HullCache:
             _write_obj(path, pieces)
         return path
 
-    def _key(self, link: Link) -> str:
-        h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{getattr(meshes, 'COLLADA_CONVENTION', '')}|"
-                         f"{getattr(meshes, 'SEGMENTS', '')}".encode())
+    def _key(self, link: Link, tolerance: float) -> str:
+        h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{tolerance!r}|"
+                         f"{getattr(meshes, 'COLLADA_CONVENTION', '')}|{getattr(meshes, 'SEGMENTS', '')}".encode())
         for g in link.collision:
             h.update(f"|{g.kind}|{g.size!r}|{g.scale!r}|".encode())
             h.update(np.ascontiguousarray(g.origin, dtype=np.float64).tobytes())
@@ -184,6 +214,53 @@ def _planes(piece: Piece) -> np.ndarray | None:
     return np.hstack([n, d[:, None]])
 
 
+def _simplify(piece: Piece, tol: float) -> tuple[Piece, float]:
+    """A convex piece on a subset of its hull vertices, and how far the original sticks out of it.
+
+    CAD meshes of robot links give hulls of hundreds of vertices, and Bullet's support function
+    walks all of them at every GJK / EPA step.  Vertices are added to an initial set of extremes
+    while some hull vertex lies more than `tol` outside the current hull (plane test, then the exact
+    point-to-surface distance).  The result lies inside the original and the original within the
+    returned deviation of it, so growing it by that much (PybulletWorld does) can only add contacts.
+    """
+    v, f = piece
+    if len(v) <= SIMPLIFY_MIN or _planes(piece) is None:
+        return piece, 0.0
+    try:
+        pts = v[ConvexHull(v).vertices]
+    except QhullError:
+        return piece, 0.0
+    if len(pts) <= SIMPLIFY_MIN:
+        return piece, 0.0
+    dirs = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], float)
+    proj = pts @ dirs.T
+    keep = set(np.argmax(proj, axis=0).tolist()) | set(np.argmin(proj, axis=0).tolist())
+    while len(keep) < len(pts):
+        idx = sorted(keep)
+        try:
+            hull = ConvexHull(pts[idx])
+        except QhullError:          # the extremes are flat: add an even spread of points
+            keep |= set(range(0, len(pts), max(1, len(pts) // 16)))
+            continue
+        eq = hull.equations
+        outside = pts @ eq[:, :3].T + eq[:, 3]          # (points, facets): > 0 outside a facet
+        bad = outside.max(axis=0) > tol
+        if bad.any():
+            keep |= set(np.argmax(outside[:, bad], axis=0).tolist())
+            continue
+        sub = pts[idx]
+        mesh = trimesh.convex.convex_hull(sub)
+        out = outside.max(axis=1) > 0.0
+        dist = np.zeros(len(pts))
+        if out.any():
+            dist[out] = trimesh.proximity.closest_point(mesh, pts[out])[1]
+        if dist.max() > tol:        # near a sharp edge a point can be further than its plane
+            keep.add(int(np.argmax(dist)))
+            continue
+        return (np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64)), float(dist.max())
+    return piece, 0.0
+
+
 def _vhacd(mesh: trimesh.Trimesh) -> list[Piece]:
     try:
         parts = trimesh.decomposition.convex_decomposition(mesh)
@@ -194,8 +271,8 @@ def _vhacd(mesh: trimesh.Trimesh) -> list[Piece]:
     return [_hull(trimesh.Trimesh(**p)) for p in parts]
 
 
-def _write_obj(path: Path, pieces: list[Piece]) -> None:
-    lines, base = [], 1
+def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> None:
+    lines, base = ([header] if header else []), 1
     for k, (v, f) in enumerate(pieces):
         lines.append(f"o piece{k}")
         lines.extend(f"v {x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, float).tolist())

@@ -8,8 +8,10 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
 * every robot is one pybullet multibody built from kauthpy's own kinematics (Kautham link order and
   joint origins, zero inertial offsets, so pybullet's link frames are the URDF link frames); each
   link is a compound of convex pieces (`hulls.py`) with Bullet's fixed 1 mm margin (MARGIN), which
-  the contact test subtracts again; self-collision is on, and `setCollisionFilterPair` removes the
-  pairs Kautham skips (consecutive links), while pybullet already skips parent-child pairs;
+  the contact test subtracts again, less the up to 0.5 mm a piece of many vertices was simplified
+  by (`hulls._simplify`: the piece then grows back over its exact hull, never under it);
+  self-collision is on, and `setCollisionFilterPair` removes the pairs Kautham skips (consecutive
+  links), while pybullet already skips parent-child pairs;
 * one state costs `resetBasePositionAndOrientation` + `resetJointStatesMultiDof` per robot, one
   `performCollisionDetection` and one `getContactPoints`. A contact counts when its distance plus
   the margins is ≤ `touch` (default 0: touching is a collision, as in FCL). Bullet keeps contact
@@ -38,7 +40,7 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
-from .hulls import HullCache, link_trimesh
+from .hulls import TOLERANCE, HullCache, link_trimesh
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
 
@@ -68,6 +70,9 @@ class _Robot:
     start: int = 0                  # first number of this robot in a Conf row
     columns: list[int] = field(default_factory=list)   # positions of the movable joints in the row
     rigid: list[tuple[int, int]] = field(default_factory=list)   # pybullet link pairs decided at build
+    margin: float | tuple = MARGIN  # MARGIN less how much its pieces were simplified (see hulls._simplify):
+                                    # one number, or one per pybullet link index + 1 (see _margin_of)
+    exact: int = -1                 # a copy on its exact hulls, outside every detection pass (-1: none)
 
     def pyb(self, k: int) -> int:
         """pybullet link index of Kautham link k."""
@@ -99,11 +104,13 @@ class PybulletWorld:
     """Collision world of a loaded problem on its own pybullet DIRECT client (never a GUI).
 
     touch: a pair collides when its distance is ≤ touch (metres); decompose: how robot links become
-    convex pieces ("parts", "hull" or "vhacd", see `HullCache`); cache_dir: where pieces are kept.
+    convex pieces ("parts", "hull" or "vhacd", see `HullCache`); cache_dir: where pieces are kept;
+    tolerance: how much (metres, < 0.001) a piece of many vertices may be simplified by for speed,
+    the verdicts staying those of the exact pieces (0: never simplify).
     """
 
     def __init__(self, problem: Problem, *, touch: float = 0.0, decompose: str = "parts",
-                 cache_dir: str | Path | None = None):
+                 cache_dir: str | Path | None = None, tolerance: float = TOLERANCE):
         self._p = pybullet = quiet_pybullet()
         self.problem = problem
         self.touch = float(touch)
@@ -112,9 +119,13 @@ class PybulletWorld:
         self._hot_rate = 1.0                              # recent share of checks a hot pair decided
         self._t_miss = 0.0                                # seconds the hot queries take when all miss
         self._t_pass = 1.0                                # seconds of a detection pass and its points
-        self._hulls = HullCache(cache_dir, decompose)
+        self._hulls = HullCache(cache_dir, decompose, tolerance)
         self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
-        self._margin: dict[int, float] = {}
+        self._margin: dict[int, float | tuple] = {}      # body -> margin (see _margin_of)
+        self._dev: dict[int, float | tuple] = {}         # robot body -> how much its pieces were simplified
+        self._exact_of: dict[int, int] = {}              # robot body -> its copy on exact hulls
+        self._exact_row: list | None = None              # the Conf row the exact copies are at
+        self._deep = TRUST                               # how deep a new point must be to decide alone
         self._concave: set[int] = set()                   # static triangle-mesh bodies
         self._obstacles: dict[str, _Obstacle] = {}
         self._robots: list[_Robot] = []
@@ -196,8 +207,8 @@ class PybulletWorld:
             raise ModelError(f"pybullet refused the collision mesh of {what}")
         return sid
 
-    def _convex_shape(self, link, what: str, cid: int | None = None) -> int:
-        path = self._hulls.link_obj(link)
+    def _convex_shape(self, link, what: str, cid: int | None = None, exact: bool = False) -> int:
+        path = self._hulls.link_obj(link, exact=exact)
         if path is None:
             return -1
         cid = self._cid if cid is None else cid
@@ -207,6 +218,7 @@ class PybulletWorld:
         return sid
 
     def _build_robots(self) -> None:
+        p = self._p
         for i, body in enumerate(self.problem.robots):
             bid, index_of = self._robot_body(body, self._cid)
             model = body.model
@@ -214,21 +226,37 @@ class PybulletWorld:
             movable = [k for k in range(1, len(links)) if links[k].joint_type != "fixed"]
             rob = _Robot(i, body.name, model, bid, movable, [index_of[k] for k in movable],
                          np.array(body.home, float), index_of, {j: k for k, j in enumerate(index_of)})
+            # a simplified piece lies up to its deviation inside its exact hull: the contact test
+            # grows it back by taking that much off the margin it subtracts, and the pairs that are
+            # then within the deviations of touching are decided on a copy built on exact hulls
+            dev = [self._hulls.deviation(links[rob.link_of[j]]) for j in range(-1, len(links) - 1)]
+            rob.margin = _per_link([MARGIN - d for d in dev])
+            if max(dev) > 0:
+                rob.exact, exact_index = self._robot_body(body, self._cid, exact=True)
+                if exact_index != index_of:
+                    raise ModelError(f"pybullet numbered the links of the exact copy of robot '{body.name}' "
+                                     "differently")
+                for link in range(-1, len(links) - 1):
+                    p.setCollisionFilterGroupMask(rob.exact, link, 0, 0, physicsClientId=self._cid)
+                self._exact_of[bid] = rob.exact
+                self._dev[bid] = _per_link(dev)
+                self._deep = max(self._deep, TRUST + 2 * max(dev))
             self._robots.append(rob)
             self._owner[bid] = ("robot", rob)
-            self._margin[bid] = MARGIN
+            self._margin[bid] = rob.margin
             self._settle_rigid_pairs(rob)
         self._controls = None
         self._now: list = []                         # the Conf row the robots are at
         self._layout()
 
-    def _robot_body(self, body, cid: int, shapes: list[int] | None = None) -> tuple[int, list[int]]:
+    def _robot_body(self, body, cid: int, shapes: list[int] | None = None,
+                    exact: bool = False) -> tuple[int, list[int]]:
         """Build one robot multibody on client cid; (body id, Kautham link -> pybullet link index)."""
         p = self._p
         model = body.model
         links = model.links
         if shapes is None:
-            shapes = [self._convex_shape(link, f"{body.name}/{link.name}", cid) for link in links]
+            shapes = [self._convex_shape(link, f"{body.name}/{link.name}", cid, exact) for link in links]
         kinds, axes, pos, orn, parents = [], [], [], [], []
         for link in links[1:]:
             kinds.append(p.JOINT_FIXED if link.joint_type == "fixed" else
@@ -269,13 +297,15 @@ class PybulletWorld:
             start = offset + rob.model.dof
             if not rob.se3:                          # Kautham leaves such a robot at its Home
                 pose = rob.home.tolist()
-                self._p.resetBasePositionAndOrientation(rob.body, pose[:3], pose[3:], physicsClientId=self._cid)
+                for bid in (rob.body, rob.exact) if rob.exact >= 0 else (rob.body,):
+                    self._p.resetBasePositionAndOrientation(bid, pose[:3], pose[3:], physicsClientId=self._cid)
             now += (list(pose) if rob.se3 else []) + list(joints)
         self._row_size = start
         self._now = now
         self._plan = [(r.body, r.se3, r.start, r.joints, r.columns) for r in self._robots]
         self._hot.clear()
         self._seen = None
+        self._exact_row = None
         self._controls = controls
 
     def _split(self, values) -> list[tuple[list, list]]:
@@ -306,12 +336,13 @@ class PybulletWorld:
     def _settle_rigid_pairs(self, rob: _Robot) -> None:
         """Decide once the checked link pairs no joint can move apart (e.g. the fixed parts of a hand)."""
         p, cid, links = self._p, self._cid, rob.model.links
+        body = rob.exact if rob.exact >= 0 else rob.body     # both still at Home
         limit = self.touch - 2 * MARGIN
         for b in range(2, len(links)):
             for a in range(b - 1):
                 if links[b].parent == a or not _rigid(links, a, b):
                     continue
-                pts = p.getClosestPoints(rob.body, rob.body, limit, rob.pyb(a), rob.pyb(b), physicsClientId=cid)
+                pts = p.getClosestPoints(body, body, limit, rob.pyb(a), rob.pyb(b), physicsClientId=cid)
                 hits = [pt[8] for pt in pts if pt[8] <= limit]
                 if hits:
                     self._always.append(Contact("self", rob.name, links[a].name, rob.name, links[b].name,
@@ -509,7 +540,7 @@ class PybulletWorld:
         bid = -1
         if ob.collision and ob.bodies and ob.bodies[0] >= 0:
             p.setCollisionFilterGroupMask(ob.bodies[0], -1, 0, 0, physicsClientId=cid)
-            shape = self._convex_shape(ob.model.links[0], f"{obstacle}/{ob.model.links[0].name}")
+            shape = self._convex_shape(ob.model.links[0], f"{obstacle}/{ob.model.links[0].name}", exact=True)
             bid = p.createMultiBody(1.0, shape, basePosition=ob.pose[:3].tolist(),
                                     baseOrientation=ob.pose[3:].tolist(), physicsClientId=cid)
             p.changeDynamics(bid, -1, collisionMargin=MARGIN, physicsClientId=cid)
@@ -533,7 +564,7 @@ class PybulletWorld:
             if bid < 0:
                 continue
             for cp in p.getContactPoints(bodyA=rob.body, bodyB=bid, physicsClientId=cid):
-                if self._confirm(cp[1], cp[2], cp[3], cp[4], self._limit(cp[1], cp[2])) is not None:
+                if self._confirm(cp[1], cp[2], cp[3], cp[4]) is not None:
                     return True
         return False
 
@@ -563,16 +594,46 @@ class PybulletWorld:
 
     # ------------------------------------------------------------------ checks
 
-    def _limit(self, a: int, b: int) -> float:
-        return self.touch - self._margin[a] - self._margin[b]
+    def _limit(self, a: int, b: int, la: int, lb: int) -> float:
+        return self.touch - _margin_of(self._margin[a], la) - _margin_of(self._margin[b], lb)
 
-    def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> float | None:
-        """Distance of a link pair by a fresh query (no persistent contact), or None if above limit."""
-        pts = self._p.getClosestPoints(a, b, limit, la, lb, physicsClientId=self._cid)
-        if not pts:
-            return None
-        d = min(pt[8] for pt in pts)
-        return d if d <= limit else None
+    def _confirm(self, a: int, b: int, la: int, lb: int) -> float | None:
+        """Distance of a link pair by a fresh query on exact hulls, or None if they do not touch."""
+        ea, eb = self._exact_of.get(a, a), self._exact_of.get(b, b)
+        if ea != a or eb != b:
+            self._sync_exact()
+        limit = self.touch - self._exact_margin(a, la) - self._exact_margin(b, lb)
+        pts = self._p.getClosestPoints(ea, eb, limit, la, lb, physicsClientId=self._cid)
+        d = min((pt[8] for pt in pts), default=math.inf)
+        return d + self.touch - limit if d <= limit else None
+
+    def _exact_margin(self, body: int, link: int) -> float:
+        return MARGIN if body in self._exact_of else _margin_of(self._margin[body], link)
+
+    def _hit(self, a: int, b: int, la: int, lb: int, limit: float, d: float) -> bool:
+        """Does a pair a fresh query put at d <= limit (on simplified pieces) touch on exact hulls?
+
+        d is any of the query's points within the limit: deep enough, it decides; otherwise the
+        exact copies are asked about the whole pair."""
+        band = _margin_of(self._dev.get(a, 0.0), la) + _margin_of(self._dev.get(b, 0.0), lb)
+        return d <= limit - band or self._confirm(a, b, la, lb) is not None
+
+    def _sync_exact(self) -> None:
+        """Bring the exact-hull copies to the Conf row the robots are at."""
+        values = self._now
+        if self._exact_row is values:
+            return
+        p, cid = self._p, self._cid
+        for rob in self._robots:
+            if rob.exact < 0:
+                continue
+            s = rob.start
+            if rob.se3:
+                p.resetBasePositionAndOrientation(rob.exact, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
+            if rob.joints:
+                p.resetJointStatesMultiDof(rob.exact, rob.joints, [[values[c]] for c in rob.columns],
+                                           physicsClientId=cid)
+        self._exact_row = values
 
     def is_valid(self, row: Sequence[float]) -> bool:
         """True when the Conf row is collision-free under Kautham's rules (the planners' hot path)."""
@@ -596,11 +657,14 @@ class PybulletWorld:
         # a robot whose detection pass is dear.  Timings steer only the order, never a verdict.
         rate = self._hot_rate
         cleared = hot if rate * self._t_pass >= (1.0 - rate) * self._t_miss else ()
+        exact = self._exact_of             # empty unless some pieces were simplified (see _hit)
         if cleared:
             t0 = perf_counter()
             for i, (a, b, la, lb, limit) in enumerate(cleared):
                 for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
                     if pt[8] <= limit:
+                        if exact and not self._hit(a, b, la, lb, limit, pt[8]):
+                            break          # clear on exact hulls
                         if i:
                             hot.insert(0, hot.pop(i))
                         self._hot_rate += (1.0 - rate) * HOT_DECAY
@@ -618,7 +682,7 @@ class PybulletWorld:
         if not points:
             return True
         margin, touch, concave = self._margin, self.touch, self._concave
-        pairs, deep = _sort_points(points, margin, touch, concave, seen, self._seen)
+        pairs, deep = _sort_points(points, margin, touch, concave, seen, self._seen, self._deep)
         if deep is not None:
             if not cleared and deep in hot:
                 self._hot_rate += HOT_DECAY
@@ -630,6 +694,8 @@ class PybulletWorld:
                 continue           # the same fresh query would give the same answer
             for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
                 if pt[8] <= limit:
+                    if exact and not self._hit(a, b, la, lb, limit, pt[8]):
+                        break              # clear on exact hulls
                     if not cleared and key in hot:     # a hot query would have decided it
                         self._hot_rate += HOT_DECAY
                     self._remember(key)
@@ -738,8 +804,7 @@ class PybulletWorld:
             a, b, la, lb = cp[1], cp[2], cp[3], cp[4]
             key = (a, b, la, lb) if (a, la) <= (b, lb) else (b, a, lb, la)
             if key not in seen:
-                d = self._confirm(a, b, la, lb, self._limit(a, b))
-                seen[key] = None if d is None else d + self._margin[a] + self._margin[b]
+                seen[key] = self._confirm(a, b, la, lb)
         return [self._describe(*key, d) for key, d in seen.items() if d is not None]
 
     def _describe(self, a: int, b: int, la: int, lb: int, distance: float) -> Contact:
@@ -782,7 +847,8 @@ class _BatchWorld:
         self.cid = p.connect(p.DIRECT)
         if self.cid < 0:
             raise KauthpyError("pybullet could not start a second DIRECT client")
-        self.margin: dict[int, float] = {}
+        self.margin: dict[int, float | tuple] = {}
+        self.dev: dict[int, float | tuple] = {}    # robot copy -> how much its pieces were simplified
         self.concave: set[int] = set()
         self.obstacles: dict[str, list[int]] = {}
         self.slot_of: dict[int, int] = {}
@@ -828,7 +894,9 @@ class _BatchWorld:
                     p.setCollisionFilterPair(bid, bid, a, b, 0, physicsClientId=cid)
                 for link in range(-1, p.getNumJoints(bid, physicsClientId=cid)):
                     p.setCollisionFilterGroupMask(bid, link, group, group | _STATIC_GROUP, physicsClientId=cid)
-                self.margin[bid] = MARGIN
+                self.margin[bid] = rob.margin
+                if rob.body in w._dev:
+                    self.dev[bid] = w._dev[rob.body]
                 self.slot_of[bid] = k
                 row.append(bid)
             self.bodies.append(row)
@@ -898,17 +966,23 @@ class _BatchWorld:
             margin, touch, concave = self.margin, self.world.touch, self.concave
             for k, got in enumerate(by_slot):       # every slot's points go on record
                 if got:
-                    found = _sort_points(got, margin, touch, concave, seen, self.seen)
+                    found = _sort_points(got, margin, touch, concave, seen, self.seen, self.world._deep)
                     if k < m:
                         pairs[k], deep[k] = found
         out = []
+        dev = self.dev
         for k in range(m):
             ok = deep[k] is None
             if ok and pairs[k]:
                 got = pairs[k]
                 for a, b, la, lb, limit in sorted(got, key=got.__getitem__):
-                    if any(pt[8] <= limit for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)):
-                        ok = False
+                    d = min((pt[8] for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)),
+                            default=math.inf)
+                    if d <= limit:
+                        band = _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
+                        # within the simplified pieces' deviations of touching: the main world
+                        # decides the state on its exact-hull copies
+                        ok = False if d <= limit - band else self.world.is_valid(part[k])
                         break
             self.state_ok[k] = ok
             out.append(ok)
@@ -931,7 +1005,7 @@ class _BatchWorld:
 
 
 def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | None,
-                 record: dict) -> tuple[dict, tuple | None]:
+                 record: dict, trust: float = TRUST) -> tuple[dict, tuple | None]:
     """Read one detection pass: (pairs to re-test by a fresh query -> their worst excess, a pair
     decided colliding without one, or None); records each obstacle pair's points in `record`.
 
@@ -949,7 +1023,12 @@ def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | 
     deep = None
     for cp in points:
         a, b = cp[1], cp[2]
-        limit = touch - margin[a] - margin[b]
+        ma, mb = margin[a], margin[b]
+        if ma.__class__ is tuple:
+            ma = ma[cp[3] + 1]
+        if mb.__class__ is tuple:
+            mb = mb[cp[4] + 1]
+        limit = touch - ma - mb
         excess = cp[8] - limit
         ca = a in concave
         if ca or b in concave:
@@ -959,7 +1038,7 @@ def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | 
             if got is None:
                 record[key] = got = set()
             got.add(where)
-            if (deep is None and excess < -TRUST and seen is not None
+            if (deep is None and excess < -trust and seen is not None
                     and where not in seen.get(key, ())):
                 deep = key
         elif excess < 0.0:
@@ -969,6 +1048,16 @@ def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | 
         if excess < pairs.get(key, math.inf):
             pairs[key] = excess
     return pairs, deep
+
+
+def _per_link(values: list[float]) -> float | tuple:
+    """One number when every link has the same, else a tuple indexed by pybullet link index + 1."""
+    return values[0] if len(set(values)) == 1 else tuple(values)
+
+
+def _margin_of(margin: float | tuple, link: int) -> float:
+    """The margin a body's link subtracts: one number for the body, or one per pybullet link index + 1."""
+    return margin[link + 1] if margin.__class__ is tuple else margin
 
 
 def _rigid(links, a: int, b: int) -> bool:
