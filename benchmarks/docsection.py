@@ -38,5 +38,7 @@ def write_section(heading: str, text: str, docs: Path = DOCS) -> None:
         fcntl.flock(lock, fcntl.LOCK_EX)
         old = docs.read_text() if docs.exists() else "# Benchmarks\n\n"
         pat = re.compile(rf"^{re.escape(heading)}\n.*?(?=^## |\Z)", re.S | re.M)
-        new = pat.sub(lambda m: text, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + text
+        body = text.rstrip("\n") + "\n\n"        # a blank line before the next section's heading
+        new = pat.sub(lambda m: body, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + body
+        new = new.rstrip("\n") + "\n"
         atomic_write_text(docs, new, force=True)

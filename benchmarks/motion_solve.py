@@ -73,10 +73,12 @@ NOTES = [
     "kauthpy.motion.validate at the planner's resolution.",
     "Where the time goes: a collision check is pybullet's detection pass, its contact list and the "
     "fresh `getClosestPoints` queries of pairs it cannot trust (about 20-35 µs for the s-passage "
-    "cube, 30-70 µs for the UR5), plus 15-25 µs of Python per check (the validity callback, the conf "
-    "row of a reduced state, the motion checker) and a few µs of OMPL's C++. Kautham's FCL answers a "
-    "boolean mesh-mesh query on bounding-volume trees without penetration depths, and its validity "
-    "test is C++.",
+    "cube, 30-70 µs for the UR5, 120-190 µs for the TX90, whose link hulls, simplified from 300-1,200 "
+    "vertices to 90-390 within 0.5 mm, meet a 208-triangle column mesh), plus about 10 µs of Python "
+    "per check on the native path (the validity callback, the conf row of a reduced state as a list, "
+    "the motion checker) and OMPL's C++ with nanobind's calls into Python (10-20 µs an iteration). "
+    "Kautham's FCL answers a boolean mesh-mesh query on bounding-volume trees without penetration "
+    "depths, and its validity test is C++.",
 ]
 
 
@@ -298,9 +300,7 @@ def main(argv=None) -> int:
         lines += ["", f"Before and now on the same seeds, the two alternating run by run in the same time window "
                       f"(before: the tree `{args.baseline}`). Identical paths: solved runs of both whose raw "
                       f"solution path is bit for bit the same (RRT* and PRM stop on the clock, so their "
-                      f"paths depend on the machine's speed). The older code counted every state of each "
-                      f"batch of 4, 8, 16 edge states it asked for, the newer one the states OMPL's "
-                      f"validator tests, so µs / check before is a lower bound.", ""]
+                      f"paths depend on the machine's speed).", ""]
         lines += baseline_table(results, base, same, problems)
     section = "\n".join(lines)
     print()
