@@ -240,7 +240,8 @@ class PybulletWorld:
                     p.setCollisionFilterGroupMask(rob.exact, link, 0, 0, physicsClientId=self._cid)
                 self._exact_of[bid] = rob.exact
                 self._dev[bid] = _per_link(dev)
-                self._deep = max(self._deep, TRUST + 2 * max(dev))
+                # a deep point is on an obstacle pair: only the robot side was simplified
+                self._deep = max(self._deep, TRUST + max(dev))
             self._robots.append(rob)
             self._owner[bid] = ("robot", rob)
             self._margin[bid] = rob.margin
@@ -615,8 +616,7 @@ class PybulletWorld:
 
         d is any of the query's points within the limit: deep enough, it decides; otherwise the
         exact copies are asked about the whole pair."""
-        band = _margin_of(self._dev.get(a, 0.0), la) + _margin_of(self._dev.get(b, 0.0), lb)
-        return d <= limit - band or self._confirm(a, b, la, lb) is not None
+        return d <= limit - _band(self._dev, a, b, la, lb) or self._confirm(a, b, la, lb) is not None
 
     def _sync_exact(self) -> None:
         """Bring the exact-hull copies to the Conf row the robots are at."""
@@ -629,7 +629,8 @@ class PybulletWorld:
                 continue
             s = rob.start
             if rob.se3:
-                p.resetBasePositionAndOrientation(rob.exact, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
+                p.resetBasePositionAndOrientation(rob.exact, values[s:s + 3], values[s + 3:s + 7],
+                                                  physicsClientId=cid)
             if rob.joints:
                 p.resetJointStatesMultiDof(rob.exact, rob.joints, [[values[c]] for c in rob.columns],
                                            physicsClientId=cid)
@@ -979,10 +980,9 @@ class _BatchWorld:
                     d = min((pt[8] for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)),
                             default=math.inf)
                     if d <= limit:
-                        band = _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
                         # within the simplified pieces' deviations of touching: the main world
                         # decides the state on its exact-hull copies
-                        ok = False if d <= limit - band else self.world.is_valid(part[k])
+                        ok = False if d <= limit - _band(dev, a, b, la, lb) else self.world.is_valid(part[k])
                         break
             self.state_ok[k] = ok
             out.append(ok)
@@ -1058,6 +1058,11 @@ def _per_link(values: list[float]) -> float | tuple:
 def _margin_of(margin: float | tuple, link: int) -> float:
     """The margin a body's link subtracts: one number for the body, or one per pybullet link index + 1."""
     return margin[link + 1] if margin.__class__ is tuple else margin
+
+
+def _band(dev: dict, a: int, b: int, la: int, lb: int) -> float:
+    """How much closer than a pair's simplified pieces its exact hulls can be (0 for exact pieces)."""
+    return _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
 
 
 def _rigid(links, a: int, b: int) -> bool:

@@ -5,15 +5,16 @@ StateSpace.setStateSamplerAllocator).  When the control map is axis-separable af
 need to: every conf coordinate that varies is a + g * c_k of exactly one control c_k (up to a
 coupling below COUPLING relative, the rounding of a base turned by 3.1415926536, which the conf map
 keeps and the metric leaves out), every base rotation is fixed, and every parameter Kautham's
-getwithinbounds tests depends on one control at most.  Kautham's sampler (uniform controls, redrawn until within bounds) is then uniform on a box
-of controls, and that box, scaled per control, is a RealVectorStateSpace whose uniform sampler
-draws the same distribution.  The scaling makes the metric exact: each reduced leaf mirrors one
+getwithinbounds tests depends on one control at most.  Kautham's sampler (uniform controls, redrawn
+until within bounds) is then uniform on a box of controls, and that box, scaled per control, is a
+RealVectorStateSpace whose uniform sampler draws the same distribution.  The scaling makes the metric exact: each reduced leaf mirrors one
 leaf of the full space (a robot's R3 or R^n part, with its compound weight), and control k's
 coordinate is z_k = s_k c_k with s_k the weighted norm of its conf coefficients, so the leaf's
 Euclidean distance equals the full leaf's.  Distances, Range steps and linear interpolation agree
 with the full space; edges are still decided by kauthpy's MotionChecker on full conf rows (a
-Python MotionValidator), so segment counts, check order and counts are the Python planners' and
-the independent validator's.  Everything else (sampling, nearest neighbours, tree bookkeeping)
+Python MotionValidator, rows as Python lists, segments counted by OMPL's validSegmentCount on
+leaves given the full leaves' lengths), so segment counts, check order and counts are the Python
+planners' and the independent validator's.  Everything else (sampling, nearest neighbours, tree bookkeeping)
 runs in C++.
 """
 
