@@ -65,7 +65,8 @@ def workloads(problem, n: int, seed: int = 1) -> dict[str, np.ndarray]:
 
 class NaiveChecker:
     """The textbook loop: one resetJointState per joint, one getClosestPoints per pair, first hit wins
-    (on exact hulls: the world's exact copy of a robot whose pieces it simplified)."""
+    (on exact geometry: the world's exact copy of a robot whose pieces it simplified, the triangles
+    of an obstacle part it checks as a convex body)."""
 
     def __init__(self, world: PybulletWorld):
         self.world = world
@@ -96,7 +97,7 @@ class NaiveChecker:
             body = exact(rob.body)
             for ob in self.obstacles:
                 for la in [-1] + rob.index_of[1:]:
-                    for pt in p.getClosestPoints(body, ob, 0.0, la, -1, physicsClientId=cid):
+                    for pt in p.getClosestPoints(body, exact(ob), 0.0, la, -1, physicsClientId=cid):
                         if pt[8] <= self.limit(rob.body, ob, la, -1):
                             return False
             for other, _ in bodies[:i]:

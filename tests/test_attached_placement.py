@@ -43,5 +43,5 @@ def test_stand_in_and_reported_pose_follow_the_last_row(arm):
     arm.set_conf([0.7])
     arm.detach("block")                              # released where the last row put it
     np.testing.assert_allclose(pose_to_matrix(arm.obstacle_pose("block")), _expected(arm, 0.7, rel), atol=1e-12)
-    pos, _ = p.getBasePositionAndOrientation(arm._obstacles["block"].bodies[0], physicsClientId=cid)
+    pos, _ = p.getBasePositionAndOrientation(arm._obstacles["block"].bodies[0][0], physicsClientId=cid)
     np.testing.assert_allclose(pos, _expected(arm, 0.7, rel)[:3, 3], atol=1e-9)

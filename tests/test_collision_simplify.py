@@ -1,6 +1,7 @@
-"""Convex pieces of many vertices simplified for speed (hulls._simplify), and the exact verdicts the
-world keeps on top of them: a pair within the pieces' deviations of touching is decided on a copy of
-the robot built on exact hulls."""
+"""Convex pieces of many vertices simplified for speed (hulls._simplify) and closed convex obstacle
+parts checked as convex bodies, and the exact verdicts the world keeps on top of them: a pair within
+the pieces' deviations of touching is decided on a copy of the robot built on exact hulls, a piece
+that may lie inside a convex part on a copy of the part's own triangles."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from kauthpy.collision.hulls import SIMPLIFY_MIN, TOLERANCE, _simplify
+from kauthpy.collision.hulls import SIMPLIFY_MIN, TOLERANCE, _simplify, solid_parts
 from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.model.problem import load_problem
 
@@ -68,8 +69,9 @@ def _walk(world, problem, seed: int, steps: int):
 def test_verdicts_are_those_of_the_exact_pieces(name, tmp_path):
     problem = load_problem(DEMOS / name, models=(MODELS,))
     with PybulletWorld(problem, cache_dir=tmp_path) as fast, \
-            PybulletWorld(problem, cache_dir=tmp_path, tolerance=0.0) as exact:
-        assert fast._exact_of and not exact._exact_of
+            PybulletWorld(problem, cache_dir=tmp_path, tolerance=0.0, solids=False) as exact:
+        assert fast._dev and not exact._exact_of
+        assert bool(fast._solid) == name.startswith("TX90")     # its columns are convex bodies
         asked = []
         confirm = fast._confirm
         fast._confirm = lambda *pair: asked.append(pair) or confirm(*pair)
@@ -85,3 +87,53 @@ def test_verdicts_are_those_of_the_exact_pieces(name, tmp_path):
             assert [(c.kind, c.link, c.other_link) for c in a.contacts] == \
                    [(c.kind, c.link, c.other_link) for c in b.contacts]
             assert [c.distance for c in a.contacts] == pytest.approx([c.distance for c in b.contacts], abs=1e-6)
+
+
+DATA = Path(__file__).resolve().parent / "data" / "collision"
+DRUM = """<?xml version="1.0"?>
+<robot name="drum"><link name="body"><visual>
+  <geometry><cylinder radius="{r}" length="0.4"/></geometry>
+</visual></link></robot>
+"""
+PROBLEM = """<?xml version="1.0"?>
+<Problem name="arm in a drum">
+  <Robot robot="{arm}" scale="1.0"><Home X="0" Y="0" Z="0" WX="0" WY="0" WZ="1" TH="0"/></Robot>
+  <Obstacle obstacle="drum.urdf" scale="1.0"><Home X="{x}" Y="0" Z="0.1" WX="0" WY="0" WZ="1" TH="0"/></Obstacle>
+  <Controls robot="{cntr}"/>
+  <Planner><Parameters><Name>omplRRTConnect</Name></Parameters>
+    <Queries><Query><Init>0.5</Init><Goal>0.75</Goal></Query></Queries></Planner>
+</Problem>
+"""
+
+
+@pytest.mark.parametrize("radius, x, free", [(0.6, 0.0, True), (0.45, 0.0, False), (0.3, 0.78, None)])
+def test_a_link_inside_a_convex_part_touches_no_triangle(radius, x, free, tmp_path):
+    """The 0.5 m beam turning inside a closed drum (80 triangles, over 0.5 m): Kautham tests
+    triangles, so wholly inside (radius 0.6) is collision-free; a drum the whole turn crosses (0.45)
+    is a collision; a drum beside the joint (0.3 at x 0.78) is met by the tip at some angles only.
+    With the drum a convex body, every verdict is that of its triangles."""
+    (tmp_path / "drum.urdf").write_text(DRUM.format(r=radius))
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=x))
+    problem = load_problem(tmp_path / "p.xml")
+    with PybulletWorld(problem, cache_dir=tmp_path) as world, \
+            PybulletWorld(problem, cache_dir=tmp_path, solids=False) as triangles:
+        assert len(world._solid) == 1 and not triangles._solid
+        rows = np.array([problem.conf([c]) for c in np.linspace(0.0, 1.0, 41)])
+        want = [triangles.is_valid(r) for r in rows]
+        assert set(want) == ({free} if free is not None else {True, False})
+        assert [world.is_valid(r) for r in rows] == want
+        assert world.is_valid_batch(rows).tolist() == want
+        assert [world.check(r).collision_free for r in rows] == want
+
+
+def test_solid_parts_are_the_big_closed_convex_ones():
+    drum = trimesh.creation.cylinder(radius=0.3, height=1.0, sections=40)
+    can = trimesh.creation.cylinder(radius=0.03, height=0.1, sections=40)
+    box = trimesh.creation.box([1.0, 1.0, 1.0])
+    bowl = trimesh.creation.annulus(r_min=0.2, r_max=0.3, height=1.0, sections=40)   # closed, not convex
+    can.apply_translation([2, 0, 0])
+    box.apply_translation([4, 0, 0])
+    bowl.apply_translation([6, 0, 0])
+    solids, rest = solid_parts(trimesh.util.concatenate([drum, can, box, bowl]))
+    assert len(solids) == 1 and len(solids[0][1].faces) == len(drum.faces)
+    assert len(rest.faces) == len(can.faces) + len(box.faces) + len(bowl.faces)

@@ -115,10 +115,15 @@ class HullCache:
             d = self._deviation[path] = float(first[len(_DEVIATION):]) if first.startswith(_DEVIATION) else 0.0
         return d
 
-    def pieces(self, link: Link) -> list[Piece]:
+    def pieces(self, link: Link, exact: bool = False) -> list[Piece]:
         """Convex pieces (vertices, hull faces) of a link's collision geometry, in the link frame."""
-        path = self.link_obj(link)
+        path = self.link_obj(link, exact=exact)
         return _read_obj(path) if path is not None else []
+
+    def min_width(self, link: Link, exact: bool = False) -> float:
+        """The smallest width of any of the link's convex pieces (0 if a piece is flat or there are none)."""
+        widths = [_width(p) for p in self.pieces(link, exact)]
+        return min(widths) if widths else 0.0
 
     def write_obj(self, pieces: list[Piece], tag: str) -> Path:
         """A content-addressed .obj file holding `pieces` as separate objects."""
@@ -158,6 +163,44 @@ class HullCache:
             else:
                 out.extend(_vhacd(mesh))
         return out
+
+
+MAX_SOLIDS = 16            # an obstacle link with more closed convex parts keeps them all as triangles
+SOLID_MIN_FACES = 64       # closed convex parts of at least this many triangles,
+SOLID_MIN_SIZE = 0.5       # and at least this long a bounding-box diagonal, become convex bodies:
+                           # measured, a column's long curved strips meet every link near it, while a
+                           # box (12 triangles) or a can costs less as triangles than as a convex body
+
+
+def solid_parts(mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimesh]], trimesh.Trimesh | None]:
+    """The connected parts of an obstacle mesh that are closed and convex ((hull piece, part) each), and
+    the other parts as one mesh (None if there are none): together, the mesh's triangles."""
+    solids, rest = [], []
+    for part in _parts(mesh):
+        big = len(part.faces) >= SOLID_MIN_FACES and float(np.linalg.norm(np.ptp(part.vertices, axis=0))) >= SOLID_MIN_SIZE
+        piece = _hull(part) if big and part.is_watertight else None
+        if piece is not None and _planes(piece) is not None:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")     # trimesh divides by a zero volume of flat parts
+                volume, own = trimesh.Trimesh(*piece, process=False).volume, abs(part.volume)
+            if volume > 0 and abs(own - volume) <= 1e-6 * volume:
+                solids.append((piece, part))
+                continue
+        rest.append(part)
+    if not solids or len(solids) > MAX_SOLIDS:
+        return [], mesh
+    if not rest:
+        return solids, None
+    return solids, rest[0] if len(rest) == 1 else trimesh.util.concatenate(rest)
+
+
+def _width(piece: Piece) -> float:
+    """Smallest width of a convex piece over its face normals (0 if it is flat)."""
+    planes = _planes(piece)
+    if planes is None:
+        return 0.0
+    proj = piece[0] @ planes[:, :3].T
+    return float(np.min(proj.max(axis=0) - proj.min(axis=0)))
 
 
 def _parts(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:

@@ -3,8 +3,10 @@
 Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md, "Collision checking"):
 
 * every obstacle link is a static (mass 0) body holding its geometry as one concave triangle mesh
-  with collision margin 0 (or `touch` if positive), so a body inside a closed obstacle mesh, touching no triangle, is not a
-  collision, as with Kautham's FCL mesh-mesh test;
+  with collision margin 0 (or `touch` if positive), so a body inside a closed obstacle mesh,
+  touching no triangle, is not a collision, as with Kautham's FCL mesh-mesh test; a big closed
+  convex part of the mesh is a convex body of its own instead, with its triangles kept aside for
+  the contacts that could be a piece inside it (`_link_bodies`, `_certain`);
 * every robot is one pybullet multibody built from kauthpy's own kinematics (Kautham link order and
   joint origins, zero inertial offsets, so pybullet's link frames are the URDF link frames); each
   link is a compound of convex pieces (`hulls.py`) with Bullet's fixed 1 mm margin (MARGIN), which
@@ -40,7 +42,7 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
-from .hulls import TOLERANCE, HullCache, link_trimesh
+from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
 
@@ -86,7 +88,7 @@ class _Obstacle:
     collision: bool
     pose: np.ndarray
     joints: np.ndarray
-    bodies: list[int] = field(default_factory=list)   # one static body per link, -1 without geometry
+    bodies: list[list[int]] = field(default_factory=list)   # per link its static bodies (see _link_bodies)
 
 
 @dataclass
@@ -106,11 +108,13 @@ class PybulletWorld:
     touch: a pair collides when its distance is ≤ touch (metres); decompose: how robot links become
     convex pieces ("parts", "hull" or "vhacd", see `HullCache`); cache_dir: where pieces are kept;
     tolerance: how much (metres, < 0.001) a piece of many vertices may be simplified by for speed,
-    the verdicts staying those of the exact pieces (0: never simplify).
+    the verdicts staying those of the exact pieces (0: never simplify); solids: closed convex parts
+    of obstacle meshes become convex bodies for speed, the verdicts staying those of their triangles
+    (False: every obstacle is one triangle mesh).
     """
 
     def __init__(self, problem: Problem, *, touch: float = 0.0, decompose: str = "parts",
-                 cache_dir: str | Path | None = None, tolerance: float = TOLERANCE):
+                 cache_dir: str | Path | None = None, tolerance: float = TOLERANCE, solids: bool = True):
         self._p = pybullet = quiet_pybullet()
         self.problem = problem
         self.touch = float(touch)
@@ -120,12 +124,15 @@ class PybulletWorld:
         self._t_miss = 0.0                                # seconds the hot queries take when all miss
         self._t_pass = 1.0                                # seconds of a detection pass and its points
         self._hulls = HullCache(cache_dir, decompose, tolerance)
+        self._solids = bool(solids)
         self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
         self._margin: dict[int, float | tuple] = {}      # body -> margin (see _margin_of)
         self._dev: dict[int, float | tuple] = {}         # robot body -> how much its pieces were simplified
         self._exact_of: dict[int, int] = {}              # robot body -> its copy on exact hulls
         self._exact_row: list | None = None              # the Conf row the exact copies are at
         self._deep = TRUST                               # how deep a new point must be to decide alone
+        self._solid: set[int] = set()                    # static bodies of closed convex obstacle parts
+        self._wmin: dict[int, float | tuple] = {}        # robot / held body -> thinnest piece (per link)
         self._concave: set[int] = set()                   # static triangle-mesh bodies
         self._obstacles: dict[str, _Obstacle] = {}
         self._robots: list[_Robot] = []
@@ -174,23 +181,56 @@ class PybulletWorld:
             if not body.collision:
                 continue
             frames = body.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+            margin = max(0.0, self.touch)
             for link, frame in zip(body.model.links, frames):
-                mesh = link_trimesh(link)
-                if mesh is None:
-                    ob.bodies.append(-1)
-                    continue
-                shape = self._concave_shape(mesh, f"{body.name}/{link.name}")
-                bid = p.createMultiBody(0, shape, basePosition=frame[:3, 3].tolist(),
-                                        baseOrientation=matrix_to_quat(frame[:3, :3]).tolist(),
-                                        physicsClientId=cid)
-                # triangles get no margin, or `touch` when a clearance is asked: Bullet only looks for
-                # contacts within the margins (the Minkowski sum is exactly "distance <= touch")
-                margin = max(0.0, self.touch)
-                p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
-                ob.bodies.append(bid)
-                self._owner[bid] = ("obstacle", (ob, link.index))
-                self._margin[bid] = margin
-                self._concave.add(bid)
+                bids = []
+                for bid, solid, twin in self._link_bodies(link, f"{body.name}/{link.name}", frame, cid, True):
+                    self._owner[bid] = ("obstacle", (ob, link.index))
+                    self._margin[bid] = margin
+                    (self._solid if solid else self._concave).add(bid)
+                    if twin >= 0:
+                        self._exact_of[bid] = twin
+                    bids.append(bid)
+                ob.bodies.append(bids)
+
+    def _link_bodies(self, link, what: str, frame: np.ndarray, cid: int, twins: bool) -> list[tuple[int, bool, int]]:
+        """The static bodies of an obstacle link on client cid: (body, solid, twin) for each.
+
+        A closed convex part of the mesh is one convex body (solid): Bullet's GJK on it is far cheaper
+        than on its triangles (2.7x for the TX90's columns).  Kautham tests triangles, so a piece
+        wholly inside such a part does not touch it: with twins, each solid gets a copy of its own
+        triangles outside every detection pass (twin), which decides when a piece may be inside
+        (see _certain).  The other parts stay one concave triangle mesh (twin -1).
+        """
+        mesh = link_trimesh(link)
+        if mesh is None:
+            return []
+        p = self._p
+        pos, orn = frame[:3, 3].tolist(), matrix_to_quat(frame[:3, :3]).tolist()
+        # triangles get no margin, or `touch` when a clearance is asked: Bullet only looks for
+        # contacts within the margins (the Minkowski sum is exactly "distance <= touch")
+        margin = max(0.0, self.touch)
+
+        def body(shape: int) -> int:
+            bid = p.createMultiBody(0, shape, basePosition=pos, baseOrientation=orn, physicsClientId=cid)
+            p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
+            return bid
+
+        solids, rest = solid_parts(mesh) if self._solids else ([], mesh)
+        out = []
+        for k, (piece, part) in enumerate(solids):
+            path = self._hulls.write_obj([piece], tag="solid")
+            shape = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), physicsClientId=cid)
+            if shape < 0:
+                raise ModelError(f"pybullet refused the convex part {k} of {what}")
+            twin = -1
+            if twins:
+                twin = body(self._concave_shape(part, f"{what} (part {k})", cid))
+                p.setCollisionFilterGroupMask(twin, -1, 0, 0, physicsClientId=cid)
+            out.append((body(shape), True, twin))
+        if rest is not None:
+            out.append((body(self._concave_shape(rest, what, cid)), False, -1))
+        return out
 
     def _concave_shape(self, mesh, what: str, cid: int | None = None) -> int:
         p = self._p
@@ -242,6 +282,8 @@ class PybulletWorld:
                 self._dev[bid] = _per_link(dev)
                 # a deep point is on an obstacle pair: only the robot side was simplified
                 self._deep = max(self._deep, TRUST + max(dev))
+            self._wmin[bid] = _per_link([self._hulls.min_width(links[rob.link_of[j]])
+                                         for j in range(-1, len(links) - 1)])
             self._robots.append(rob)
             self._owner[bid] = ("robot", rob)
             self._margin[bid] = rob.margin
@@ -487,12 +529,15 @@ class PybulletWorld:
             return
         frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
         copies = self._batch.obstacles.get(ob.name, ()) if self._batch is not None else ()
-        for k, (bid, frame) in enumerate(zip(ob.bodies, frames)):
-            if bid >= 0:
-                pos, orn = frame[:3, 3].tolist(), matrix_to_quat(frame[:3, :3]).tolist()
-                self._p.resetBasePositionAndOrientation(bid, pos, orn, physicsClientId=self._cid)
-                if copies and copies[k] >= 0:
-                    self._p.resetBasePositionAndOrientation(copies[k], pos, orn, physicsClientId=self._batch.cid)
+        p = self._p
+        for k, (bids, frame) in enumerate(zip(ob.bodies, frames)):
+            pos, orn = frame[:3, 3].tolist(), matrix_to_quat(frame[:3, :3]).tolist()
+            for j, bid in enumerate(bids):
+                p.resetBasePositionAndOrientation(bid, pos, orn, physicsClientId=self._cid)
+                if bid in self._exact_of:
+                    p.resetBasePositionAndOrientation(self._exact_of[bid], pos, orn, physicsClientId=self._cid)
+                if copies:
+                    p.resetBasePositionAndOrientation(copies[k][j], pos, orn, physicsClientId=self._batch.cid)
 
     def _obstacle(self, name: str) -> _Obstacle:
         ob = self._obstacles.get(name)
@@ -539,8 +584,9 @@ class PybulletWorld:
         frame = self._link_frames(rob, self._now)[link]
         relative = np.linalg.inv(frame) @ pose_to_matrix(ob.pose)
         bid = -1
-        if ob.collision and ob.bodies and ob.bodies[0] >= 0:
-            p.setCollisionFilterGroupMask(ob.bodies[0], -1, 0, 0, physicsClientId=cid)
+        if ob.collision and ob.bodies and ob.bodies[0]:
+            for static in ob.bodies[0]:
+                p.setCollisionFilterGroupMask(static, -1, 0, 0, physicsClientId=cid)
             shape = self._convex_shape(ob.model.links[0], f"{obstacle}/{ob.model.links[0].name}", exact=True)
             bid = p.createMultiBody(1.0, shape, basePosition=ob.pose[:3].tolist(),
                                     baseOrientation=ob.pose[3:].tolist(), physicsClientId=cid)
@@ -548,6 +594,7 @@ class PybulletWorld:
             # the holding link cannot move relative to the object, and was checked clear just now
             p.setCollisionFilterPair(bid, rob.body, -1, rob.pyb(link), 0, physicsClientId=cid)
             self._margin[bid] = MARGIN
+            self._wmin[bid] = self._hulls.min_width(ob.model.links[0], exact=True)
         pos, orn = self._pyb_link_frame(rob, link)
         off = np.linalg.inv(_matrix(pos, orn)) @ pose_to_matrix(ob.pose)
         att = _Attached(obstacle, rob.index, link, relative, bid,
@@ -561,9 +608,7 @@ class PybulletWorld:
     def _touches(self, rob: _Robot, ob: _Obstacle) -> bool:
         p, cid = self._p, self._cid
         p.performCollisionDetection(physicsClientId=cid)
-        for bid in ob.bodies:
-            if bid < 0:
-                continue
+        for bid in (b for bids in ob.bodies for b in bids):
             for cp in p.getContactPoints(bodyA=rob.body, bodyB=bid, physicsClientId=cid):
                 if self._confirm(cp[1], cp[2], cp[3], cp[4]) is not None:
                     return True
@@ -582,9 +627,11 @@ class PybulletWorld:
             p.removeBody(att.body, physicsClientId=cid)
             del self._owner[att.body]
             del self._margin[att.body]
-        if ob.bodies and ob.bodies[0] >= 0:
+            self._wmin.pop(att.body, None)
+        if ob.bodies and ob.bodies[0]:
             self._place_obstacle(ob)
-            p.setCollisionFilterGroupMask(ob.bodies[0], -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
+            for static in ob.bodies[0]:
+                p.setCollisionFilterGroupMask(static, -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
         self._seen = None
 
@@ -609,14 +656,15 @@ class PybulletWorld:
         return d + self.touch - limit if d <= limit else None
 
     def _exact_margin(self, body: int, link: int) -> float:
-        return MARGIN if body in self._exact_of else _margin_of(self._margin[body], link)
+        return MARGIN if body in self._dev else _margin_of(self._margin[body], link)
 
     def _hit(self, a: int, b: int, la: int, lb: int, limit: float, d: float) -> bool:
         """Does a pair a fresh query put at d <= limit (on simplified pieces) touch on exact hulls?
 
         d is any of the query's points within the limit: deep enough, it decides; otherwise the
         exact copies are asked about the whole pair."""
-        return d <= limit - _band(self._dev, a, b, la, lb) or self._confirm(a, b, la, lb) is not None
+        return (_certain(d, limit, a, b, la, lb, self._dev, self._solid, self._wmin, self._margin)
+                or self._confirm(a, b, la, lb) is not None)
 
     def _sync_exact(self) -> None:
         """Bring the exact-hull copies to the Conf row the robots are at."""
@@ -795,8 +843,12 @@ class PybulletWorld:
         self.set_conf(row)
         self._p.performCollisionDetection(physicsClientId=self._cid)
         self._seen = None                          # a pass is_valid did not record (see is_valid)
-        contacts = self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always
-        contacts.sort(key=lambda c: (c.kind, c.body, c.link, c.other, c.other_link))
+        closest: dict[tuple, Contact] = {}        # an obstacle link of several bodies is one pair
+        for c in self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always:
+            key = (c.kind, c.body, c.link, c.other, c.other_link)
+            if key not in closest or c.distance < closest[key].distance:
+                closest[key] = c
+        contacts = [closest[k] for k in sorted(closest)]
         return CollisionReport(not contacts, tuple(contacts))
 
     def _contacts(self, points) -> list[Contact]:
@@ -850,6 +902,8 @@ class _BatchWorld:
             raise KauthpyError("pybullet could not start a second DIRECT client")
         self.margin: dict[int, float | tuple] = {}
         self.dev: dict[int, float | tuple] = {}    # robot copy -> how much its pieces were simplified
+        self.wmin: dict[int, float | tuple] = {}   # robot copy -> thinnest piece per link
+        self.solid: set[int] = set()               # copies of closed convex obstacle parts
         self.concave: set[int] = set()
         self.obstacles: dict[str, list[int]] = {}
         self.slot_of: dict[int, int] = {}
@@ -869,18 +923,13 @@ class _BatchWorld:
             copies = []
             if ob.bodies:
                 frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
-                for link, frame, bid0 in zip(ob.model.links, frames, ob.bodies):
-                    if bid0 < 0:
-                        copies.append(-1)
-                        continue
-                    shape = w._concave_shape(link_trimesh(link), f"{name}/{link.name}", cid)
-                    bid = p.createMultiBody(0, shape, basePosition=frame[:3, 3].tolist(),
-                                            baseOrientation=matrix_to_quat(frame[:3, :3]).tolist(),
-                                            physicsClientId=cid)
-                    p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
-                    self.margin[bid] = margin
-                    self.concave.add(bid)
-                    copies.append(bid)
+                for link, frame in zip(ob.model.links, frames):
+                    bids = []
+                    for bid, solid, _ in w._link_bodies(link, f"{name}/{link.name}", frame, cid, False):
+                        self.margin[bid] = margin
+                        (self.solid if solid else self.concave).add(bid)
+                        bids.append(bid)
+                    copies.append(bids)
             self.obstacles[name] = copies
         shapes = [[w._convex_shape(link, f"{rob.name}/{link.name}", cid) for link in rob.model.links]
                   for rob in w._robots]
@@ -898,6 +947,7 @@ class _BatchWorld:
                 self.margin[bid] = rob.margin
                 if rob.body in w._dev:
                     self.dev[bid] = w._dev[rob.body]
+                self.wmin[bid] = w._wmin[rob.body]
                 self.slot_of[bid] = k
                 row.append(bid)
             self.bodies.append(row)
@@ -971,7 +1021,7 @@ class _BatchWorld:
                     if k < m:
                         pairs[k], deep[k] = found
         out = []
-        dev = self.dev
+        dev, solid, wmin, margin = self.dev, self.solid, self.wmin, self.margin
         for k in range(m):
             ok = deep[k] is None
             if ok and pairs[k]:
@@ -980,9 +1030,13 @@ class _BatchWorld:
                     d = min((pt[8] for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)),
                             default=math.inf)
                     if d <= limit:
-                        # within the simplified pieces' deviations of touching: the main world
-                        # decides the state on its exact-hull copies
-                        ok = False if d <= limit - _band(dev, a, b, la, lb) else self.world.is_valid(part[k])
+                        # not sure (simplified pieces, or a piece that may be inside a convex part):
+                        # the main world decides the state on its exact copies
+                        if _certain(d, limit, a, b, la, lb, dev, solid, wmin, margin):
+                            ok = False
+                        else:
+                            ok = self.world.is_valid(part[k])
+                            self.world.checks -= 1     # counted by the batch call already
                         break
             self.state_ok[k] = ok
             out.append(ok)
@@ -1063,6 +1117,24 @@ def _margin_of(margin: float | tuple, link: int) -> float:
 def _band(dev: dict, a: int, b: int, la: int, lb: int) -> float:
     """How much closer than a pair's simplified pieces its exact hulls can be (0 for exact pieces)."""
     return _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
+
+
+def _certain(d: float, limit: float, a: int, b: int, la: int, lb: int, dev: dict, solid: set, wmin: dict,
+             margin: dict) -> bool:
+    """Does a pair a fresh query puts at d <= limit touch for sure?  Not when it is within the band
+    of simplified pieces, nor when a piece may lie wholly inside a closed convex obstacle part (it
+    then touches no triangle): a piece inside a convex part is at least its own thinnest width deep,
+    so a shallower contact crosses the part's surface.  Otherwise the exact copies decide."""
+    if d > limit - _band(dev, a, b, la, lb):
+        return False
+    if b in solid:
+        other, link, part = a, la, b
+    elif a in solid:
+        other, link, part = b, lb, a
+    else:
+        return True
+    depth = -d - MARGIN - margin[part]          # of the piece's core (Bullet's margins taken off)
+    return depth < 0.9 * _margin_of(wmin.get(other, 0.0), link)
 
 
 def _rigid(links, a: int, b: int) -> bool:
