@@ -73,8 +73,9 @@ NOTES = [
     "kauthpy.motion.validate at the planner's resolution.",
     "Where the time goes: a collision check is pybullet's detection pass, its contact list and the "
     "fresh `getClosestPoints` queries of pairs it cannot trust (about 20-35 µs for the s-passage "
-    "cube, 30-70 µs for the UR5, 120-190 µs for the TX90, whose link hulls, simplified from 300-1,200 "
-    "vertices to 90-390 within 0.5 mm, meet a 208-triangle column mesh), plus about 10 µs of Python "
+    "cube, 30-70 µs for the UR5, 80-110 µs for the TX90, whose link hulls are simplified from "
+    "300-1,200 vertices to 90-390 within 0.5 mm and whose two columns are convex bodies, both with "
+    "exact fallbacks; see README, Collision verdicts), plus about 10 µs of Python "
     "per check on the native path (the validity callback, the conf row of a reduced state as a list, "
     "the motion checker) and OMPL's C++ with nanobind's calls into Python (10-20 µs an iteration). "
     "Kautham's FCL answers a boolean mesh-mesh query on bounding-volume trees without penetration "

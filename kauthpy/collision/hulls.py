@@ -173,11 +173,13 @@ SOLID_MIN_SIZE = 0.5       # and at least this long a bounding-box diagonal, bec
 
 
 def solid_parts(mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimesh]], trimesh.Trimesh | None]:
-    """The connected parts of an obstacle mesh that are closed and convex ((hull piece, part) each), and
-    the other parts as one mesh (None if there are none): together, the mesh's triangles."""
+    """The connected parts of an obstacle mesh that are big, closed and convex ((hull piece, part)
+    each), and the other parts as one mesh (None if there are none): together, the mesh's triangles.
+    The mesh itself is the rest when no part qualifies."""
     solids, rest = [], []
     for part in _parts(mesh):
-        big = len(part.faces) >= SOLID_MIN_FACES and float(np.linalg.norm(np.ptp(part.vertices, axis=0))) >= SOLID_MIN_SIZE
+        size = float(np.linalg.norm(np.ptp(part.vertices, axis=0)))
+        big = len(part.faces) >= SOLID_MIN_FACES and size >= SOLID_MIN_SIZE
         piece = _hull(part) if big and part.is_watertight else None
         if piece is not None and _planes(piece) is not None:
             with warnings.catch_warnings():

@@ -128,7 +128,7 @@ class PybulletWorld:
         self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
         self._margin: dict[int, float | tuple] = {}      # body -> margin (see _margin_of)
         self._dev: dict[int, float | tuple] = {}         # robot body -> how much its pieces were simplified
-        self._exact_of: dict[int, int] = {}              # robot body -> its copy on exact hulls
+        self._exact_of: dict[int, int] = {}              # robot -> copy on exact hulls; solid part -> twin
         self._exact_row: list | None = None              # the Conf row the exact copies are at
         self._deep = TRUST                               # how deep a new point must be to decide alone
         self._solid: set[int] = set()                    # static bodies of closed convex obstacle parts
@@ -193,11 +193,12 @@ class PybulletWorld:
                     bids.append(bid)
                 ob.bodies.append(bids)
 
-    def _link_bodies(self, link, what: str, frame: np.ndarray, cid: int, twins: bool) -> list[tuple[int, bool, int]]:
+    def _link_bodies(self, link, what: str, frame: np.ndarray, cid: int,
+                     twins: bool) -> list[tuple[int, bool, int]]:
         """The static bodies of an obstacle link on client cid: (body, solid, twin) for each.
 
         A closed convex part of the mesh is one convex body (solid): Bullet's GJK on it is far cheaper
-        than on its triangles (2.7x for the TX90's columns).  Kautham tests triangles, so a piece
+        than on its triangles (1.8x for the TX90 among its columns).  Kautham tests triangles, so a piece
         wholly inside such a part does not touch it: with twins, each solid gets a copy of its own
         triangles outside every detection pass (twin), which decides when a piece may be inside
         (see _certain).  The other parts stay one concave triangle mesh (twin -1).
