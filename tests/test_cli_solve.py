@@ -200,7 +200,7 @@ def test_builtins_load_from_a_real_non_editable_install(tmp_path):
     assert out[1].split() == BUILTINS and out[2] == "0"
 
 
-# --------------------------------------------------------------------------- the bartender (slow)
+# --------------------------------------------------------------------------- the bartender (one seed fast)
 
 BARTENDER = ROOT / "tampconfigs" / "bartender.xml"
 TWO_DRINKS = ROOT / "tampconfigs" / "bartender_two_drinks.xml"
@@ -211,10 +211,11 @@ def _served(poses: dict, glass: str, table_xy: tuple[float, float]) -> bool:
     return abs(x - table_xy[0]) < 0.45 and abs(y - table_xy[1]) < 0.45 and 0.74 < z < 0.80
 
 
-@pytest.mark.slow
 @pytest.mark.skipif(not BARTENDER.is_file(), reason="tampconfigs/bartender.xml is not there yet")
-@pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.slow), pytest.param(3, marks=pytest.mark.slow)])
 def test_bartender_serves_a_filled_glass_and_validate_accepts_it(tmp_path, capsys, seed):
+    """The main job end to end (seed 1 in the default run: about 8 s; every motion backend and the
+    collision world's fast paths meet here, as no unit test brings them together)."""
     from kauthpy.tamp.replay import replay_file
 
     out = tmp_path / "taskfile_bartender.xml"

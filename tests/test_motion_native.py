@@ -188,3 +188,17 @@ def test_hot_path_rows_and_segment_counts_are_the_full_spaces(name, loaded):
             agree += n_full == n_red
         prev, prev_state = z, s
     assert agree >= 198
+
+
+@pytest.mark.parametrize("name", sorted(REDUCIBLE))
+def test_a_leaf_shorter_than_its_segment_counts_on_full_rows(name, loaded):
+    """OMPL refuses a longest-valid-segment fraction of 1 or more (a leaf whose box is shorter than
+    its full leaf's segment, as a single joint over a small range): the rows are counted instead."""
+    _, _, mp = loaded(name)
+    lay = Layout(mp.robots)
+    red = reduce_problem(mp, lay)
+    rsp = ReducedSpace(red, {leaf.name: 1e6 for leaf in lay.leaves})
+    rsp.space.setup()
+    assert not rsp.counts_native
+    rsp = ReducedSpace(red, {leaf.name: 1e-3 for leaf in lay.leaves})
+    assert rsp.counts_native

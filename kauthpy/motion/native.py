@@ -265,13 +265,17 @@ class ReducedSpace:
             for rv, leaf in zip(spaces, red.leaves):
                 self.space.addSubspace(rv, float(leaf.weight))
         self._keep = spaces
-        if lengths is not None:
-            # each leaf's longest valid segment is its full leaf's: once the space is set up (by
-            # SimpleSetup.setup; an earlier setup() would draw one more random projection and shift
-            # OMPL's RNG stream), OMPL's validSegmentCount on reduced states is the full space's
-            for rv, leaf in zip(spaces, red.leaves):
-                extent = rv.getMaximumExtent()
-                rv.setLongestValidSegmentFraction(lengths[leaf.name] / extent if extent > 0 else 1.0)
+        # each leaf's longest valid segment is its full leaf's: once the space is set up (by
+        # SimpleSetup.setup; an earlier setup() would draw one more random projection and shift
+        # OMPL's RNG stream), OMPL's validSegmentCount on reduced states is the full space's.  OMPL
+        # takes fractions of a leaf's extent below 1 only: a leaf shorter than its segment length
+        # (one joint moving over a small range) leaves the counting to the full rows (counts_native)
+        fractions = [lengths[leaf.name] / rv.getMaximumExtent() if rv.getMaximumExtent() > 0 else math.inf
+                     for rv, leaf in zip(spaces, red.leaves)] if lengths is not None else []
+        self.counts_native = bool(fractions) and all(0.0 < f < 1.0 for f in fractions)
+        if self.counts_native:
+            for rv, f in zip(spaces, fractions):
+                rv.setLongestValidSegmentFraction(f)
         self.si = ob.SpaceInformation(self.space)
         self.low = np.array([s * lo for leaf in red.leaves for s, lo in zip(leaf.scales, leaf.low)])
         self.high = np.array([s * hi for leaf in red.leaves for s, hi in zip(leaf.scales, leaf.high)])
@@ -308,7 +312,7 @@ class ReducedMotionValidator(ob.MotionValidator):
         self.rsp = rsp
         self.checker = checker
         self.known: dict[bytes, list] = {}         # states proved valid (tree nodes) -> their conf rows
-        self._count = rsp.space.validSegmentCount
+        self._count = rsp.space.validSegmentCount if rsp.counts_native else None
 
     def _row(self, state) -> tuple[bytes, list, bool]:
         """(key, full conf row as a list, proved valid before) of a reduced state."""
@@ -329,7 +333,9 @@ class ReducedMotionValidator(ob.MotionValidator):
         chk = self.checker
         if not end_known and not chk.valid_list(b):
             return False
-        if not chk.interior_valid(a, b, self._count(s1, s2)):
+        count = self._count
+        nd = count(s1, s2) if count is not None else chk.segment_count(a, b)
+        if not chk.interior_valid(a, b, nd):
             return False
         self.known[key1] = a
         self.known[key2] = b
