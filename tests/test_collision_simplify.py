@@ -137,3 +137,20 @@ def test_solid_parts_are_the_big_closed_convex_ones():
     solids, rest = solid_parts(trimesh.util.concatenate([drum, can, box, bowl]))
     assert len(solids) == 1 and len(solids[0][1].faces) == len(drum.faces)
     assert len(rest.faces) == len(can.faces) + len(box.faces) + len(bowl.faces)
+
+
+def test_a_moved_convex_part_moves_its_triangles_too(tmp_path):
+    """set_obstacle_pose moves a convex part and the twin that decides inside-or-not together."""
+    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.0))
+    problem = load_problem(tmp_path / "p.xml")
+    rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
+    with PybulletWorld(problem, cache_dir=tmp_path) as world, \
+            PybulletWorld(problem, cache_dir=tmp_path, solids=False) as triangles:
+        for x in (0.0, 0.3, 5.0, 0.0):      # inside, crossed at some angles, far away, inside again
+            pose = [x, 0.0, 0.1, 0.0, 0.0, 0.0, 1.0]
+            world.set_obstacle_pose("drum", pose)
+            triangles.set_obstacle_pose("drum", pose)
+            want = [triangles.is_valid(r) for r in rows]
+            assert [world.is_valid(r) for r in rows] == want
+            assert set(want) == ({True} if x in (0.0, 5.0) else {True, False})
