@@ -243,12 +243,9 @@ def reading_move(sums, picked: list[str], fails, checks: list[dict], straight: d
         f"overlap; the sampler shows in the cost: {fast} is the fastest ({_ms(med[fast])}, median of its four "
         f"median times), {slow} the "
         f"slowest ({_ms(med[slow])}).",
-        "RRTConnect, median time, length and collision checks: " + "; ".join(
-            f"{_fmt(p)}, {checks[0].get(p.name, 0):g} checks" for p in rc) + ".",
+        _rrtconnect_line(rc, checks),
         "LazyRRT: " + "; ".join(f"{_fmt(p)}, {checks[0].get(p.name, 0):g} checks" for p in lz) + ".",
-        f"Stage 1: {_fails(fails[0])}.",
-        _stage2(sums, picked, fails),
-    ] + _revalidation_note(fails)
+    ] + _stages(sums, picked, fails)
 
 
 def reading_approach(sums, picked: list[str], fails, checks: list[dict], straight: dict) -> list[str]:
@@ -274,12 +271,20 @@ def reading_approach(sums, picked: list[str], fails, checks: list[dict], straigh
         "shorter than every DistanceThreshold of the sweep, so the first connection solves. Sampler and "
         "threshold never come into play; the 16 median times "
         f"({_ms(min(p.time.median for p in prm))}–{_ms(max(p.time.median for p in prm))}) differ by noise.",
-        "RRTConnect, median time, length and collision checks: " + "; ".join(
-            f"{_fmt(p)}, {checks[0].get(p.name, 0):g} checks" for p in rc) + ".",
+        _rrtconnect_line(rc, checks),
         "LazyRRT: " + "; ".join(f"{_fmt(p)}, straight path in {_straight(p, line)} runs" for p in lz) + ".",
-        f"Stage 1: {_fails(fails[0])}.",
-        _stage2(sums, picked, fails),
-    ] + _revalidation_note(fails)
+    ] + _stages(sums, picked, fails)
+
+
+def _rrtconnect_line(rc, checks: list[dict]) -> str:
+    """The readings' RRTConnect sentence: median time, length and collision checks per Range."""
+    return "RRTConnect, median time, length and collision checks: " + "; ".join(
+        f"{_fmt(p)}, {checks[0].get(p.name, 0):g} checks" for p in rc) + "."
+
+
+def _stages(sums, picked: list[str], fails) -> list[str]:
+    """The readings' closing sentences: stage 1 failures, stage 2 and the re-validation note."""
+    return [f"Stage 1: {_fails(fails[0])}.", _stage2(sums, picked, fails)] + _revalidation_note(fails)
 
 
 def _pvalue(a, b) -> float:

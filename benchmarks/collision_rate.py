@@ -80,7 +80,7 @@ class NaiveChecker:
                      if links[b].parent != a]
             self.robots.append((rob, pairs))
         self.obstacles = obstacles
-        self.limit = lambda a, b, la, lb: world.touch - world._exact_margin(a, la) - world._exact_margin(b, lb)
+        self.limit = world._limit
         self.exact = lambda body: world._exact_of.get(body, body)
 
     def is_valid(self, row) -> bool:

@@ -260,7 +260,7 @@ def test_verdicts_equal_fresh_pairwise_queries(problem, cache):
             """A fresh query on exact hulls (the copies of robots whose pieces were simplified)."""
             world._sync_exact()
             ea, eb = world._exact_of.get(a, a), world._exact_of.get(b, b)
-            return any(pt[8] <= world.touch - world._exact_margin(a, pt[3]) - world._exact_margin(b, pt[4])
+            return any(pt[8] <= world._limit(a, b, pt[3], pt[4])
                        for pt in p.getClosestPoints(ea, eb, 0.0, *links, physicsClientId=cid))
 
         def fresh() -> bool:

@@ -39,7 +39,7 @@ def fresh_verdict(world: PybulletWorld, row) -> bool:
         return p.getClosestPoints(exact.get(a, a), exact.get(b, b), 0.0, *links, physicsClientId=cid)
 
     def limit(a, b, pt):
-        return world.touch - world._exact_margin(a, pt[3]) - world._exact_margin(b, pt[4])
+        return world._limit(a, b, pt[3], pt[4])
 
     holding = {(a.body, world._robots[a.robot].body): world._robots[a.robot].pyb(a.link)
                for a in world._attached.values() if a.body >= 0}

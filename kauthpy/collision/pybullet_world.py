@@ -644,14 +644,15 @@ class PybulletWorld:
     # ------------------------------------------------------------------ checks
 
     def _limit(self, a: int, b: int, la: int, lb: int) -> float:
-        return self.touch - _margin_of(self._margin[a], la) - _margin_of(self._margin[b], lb)
+        """The contact limit of a link pair on exact geometry (the bodies _exact_of maps them to)."""
+        return self.touch - self._exact_margin(a, la) - self._exact_margin(b, lb)
 
     def _confirm(self, a: int, b: int, la: int, lb: int) -> float | None:
         """Distance of a link pair by a fresh query on exact hulls, or None if they do not touch."""
         ea, eb = self._exact_of.get(a, a), self._exact_of.get(b, b)
         if ea != a or eb != b:
             self._sync_exact()
-        limit = self.touch - self._exact_margin(a, la) - self._exact_margin(b, lb)
+        limit = self._limit(a, b, la, lb)
         pts = self._p.getClosestPoints(ea, eb, limit, la, lb, physicsClientId=self._cid)
         d = min((pt[8] for pt in pts), default=math.inf)
         return d + self.touch - limit if d <= limit else None

@@ -270,8 +270,9 @@ class ReducedSpace:
         # OMPL's RNG stream), OMPL's validSegmentCount on reduced states is the full space's.  OMPL
         # takes fractions of a leaf's extent below 1 only: a leaf shorter than its segment length
         # (one joint moving over a small range) leaves the counting to the full rows (counts_native)
-        fractions = [lengths[leaf.name] / rv.getMaximumExtent() if rv.getMaximumExtent() > 0 else math.inf
-                     for rv, leaf in zip(spaces, red.leaves)] if lengths is not None else []
+        extents = [rv.getMaximumExtent() for rv in spaces]
+        fractions = [lengths[leaf.name] / e if e > 0 else math.inf
+                     for e, leaf in zip(extents, red.leaves)] if lengths is not None else []
         self.counts_native = bool(fractions) and all(0.0 < f < 1.0 for f in fractions)
         if self.counts_native:
             for rv, f in zip(spaces, fractions):
