@@ -78,7 +78,8 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
                          controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
                          is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds,
                          first_invalid=getattr(world, "first_invalid", None),
-                         controls_to_conf_batch=rc.conf_batch, controls_within_bounds_batch=rc.within_bounds_batch)
+                         controls_to_conf_batch=rc.conf_batch, controls_within_bounds_batch=rc.within_bounds_batch,
+                         slice_table=getattr(world, "slice_table", None))
 
 
 def planner_params(problem: Problem) -> dict[str, str]:

@@ -42,6 +42,7 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
+from .cspace import SliceTable, slice_polytopes
 from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
@@ -141,6 +142,7 @@ class PybulletWorld:
         self._seen: dict | None = None                    # obstacle-pair points of the last detection pass
         self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
         self._batch: _BatchWorld | None = None            # the second client of is_valid_batch
+        self._tables: dict[tuple, SliceTable | None] = {}  # slice_table's answers
         # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
         # over 4 copies decides an edge's interior states 20-50 % faster than 4 single checks for
         # the cube, the Ele_hole piece, the UR5 and the TX90 mobile base (pybullet's per-call cost
@@ -752,6 +754,52 @@ class PybulletWorld:
                     self._remember(key)
                     return False
         return True
+
+    def slice_table(self, base: Sequence[float], M, lo, hi) -> SliceTable | None:
+        """Exact verdicts of the Conf rows base + M z, z in the box [lo, hi], when only one robot's
+        base position varies along them (see cspace.py); None when the world cannot give them."""
+        values = self._values(base)
+        M = np.asarray(M, float)
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        if (self._attached or self._always or self.touch != 0.0 or M.ndim != 2
+                or M.shape[0] != len(values) or not 1 <= M.shape[1] <= 3):
+            return None
+        moving = set(np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist())
+        robs = [r for r in self._robots if r.se3 and moving and moving <= {r.start, r.start + 1, r.start + 2}]
+        if len(robs) != 1:
+            return None
+        rob = robs[0]
+        key = (np.asarray(values).tobytes(), M.tobytes(), lo.tobytes(), hi.tobytes(),
+               tuple((ob.pose.tobytes(), ob.joints.tobytes()) for ob in self._obstacles.values()))
+        if key in self._tables:
+            return self._tables[key]
+        # what the translation cannot change must be clear: self contacts, the others' contacts
+        if any(c.kind == "self" or rob.name not in (c.body, c.other) for c in self.check(values).contacts):
+            table = None
+        else:
+            def world_pieces(r: _Robot) -> list[np.ndarray]:
+                out = []
+                for link, frame in zip(r.model.links, self._link_frames(r, values)):
+                    for v, _ in self._hulls.pieces(link, exact=True):
+                        out.append(np.asarray(v, float) @ frame[:3, :3].T + frame[:3, 3])
+                return out
+
+            triangles = []
+            for ob in self._obstacles.values():
+                if not ob.collision:
+                    continue
+                frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+                for link, frame in zip(ob.model.links, frames):
+                    mesh = link_trimesh(link)
+                    if mesh is not None and len(mesh.faces):
+                        v = np.asarray(mesh.vertices, float) @ frame[:3, :3].T + frame[:3, 3]
+                        triangles.append(v[np.asarray(mesh.faces)])
+            tris = np.concatenate(triangles) if triangles else np.zeros((0, 3, 3))
+            others = [q for r in self._robots if r is not rob for q in world_pieces(r)]
+            polys = slice_polytopes(world_pieces(rob), tris, others, M[rob.start:rob.start + 3], lo, hi)
+            table = None if polys is None else SliceTable(polys, lo, hi)
+        self._tables[key] = table
+        return table
 
     def _remember(self, key: tuple) -> None:
         hot = self._hot

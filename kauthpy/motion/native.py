@@ -93,6 +93,12 @@ class Reduction:
             q[c] += g * zl[j]
         return q
 
+    def matrix(self) -> np.ndarray:
+        """The (conf, reduced) matrix M of the map q = base + M z."""
+        M = np.zeros((len(self.base), self.dim))
+        M[self.cols, self.src] = self.coef
+        return M if self.minor is None else M + self.minor
+
     def reduced(self, q: np.ndarray) -> np.ndarray:
         """Reduced coordinates of a conf row on the control image (PlannerError if it is not)."""
         i = self._inv
@@ -343,6 +349,82 @@ class ReducedMotionValidator(ob.MotionValidator):
         return True
 
 
+class TableMotionValidator(ob.MotionValidator):
+    """checkMotion on reduced states decided by a slice table (exact verdicts on reduced
+    coordinates, see collision/cspace.py), the collision world deciding what the table leaves open.
+
+    OMPL's DiscreteMotionValidator step for step: the end state, then the interior states in
+    bisection order, each counted; interpolation on the reduced coordinates, which the affine map
+    carries to the full rows' own interpolation.
+    """
+
+    def __init__(self, si: ob.SpaceInformation, rsp: ReducedSpace, checker: MotionChecker, free):
+        super().__init__(si)
+        self.rsp = rsp
+        self.checker = checker
+        self.free = free
+        self._count = rsp.space.validSegmentCount if rsp.counts_native else None
+
+    def _z(self, state) -> list:
+        rsp = self.rsp
+        rsp._ser(rsp._cap, state)
+        return rsp.buf.tolist()
+
+    def _valid(self, zl: list) -> bool:
+        v = self.free(zl)
+        if v is None:
+            return self.checker.valid_list(self.rsp.red.conf_list(zl))
+        self.checker.counter.calls += 1
+        return v
+
+    def checkMotion(self, s1, s2, *last):
+        if last:
+            raise PlannerError("the reduced space does not answer checkMotion with a last valid state")
+        z1, z2 = self._z(s1), self._z(s2)
+        if not self._valid(z2):
+            return False
+        count = self._count
+        conf_list = self.rsp.red.conf_list
+        nd = count(s1, s2) if count is not None else self.checker.segment_count(conf_list(z1), conf_list(z2))
+        if nd < 2:
+            return True
+        valid = self._valid
+        if len(z1) == 2:
+            (x1, y1), (x2, y2) = z1, z2
+            dx, dy = x2 - x1, y2 - y1
+            for t in self.checker.fractions(nd):
+                if not valid([x1 + dx * t, y1 + dy * t]):
+                    return False
+            return True
+        for t in self.checker.fractions(nd):
+            if not valid([a + (b - a) * t for a, b in zip(z1, z2)]):
+                return False
+        return True
+
+
+def table_validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter, free):
+    """validity_fn with a slice table deciding first (see TableMotionValidator)."""
+    satisfies, ser, cap, buf, conf_list, exact = (rsp.space.satisfiesBounds, rsp._ser, rsp._cap, rsp.buf,
+                                                  rsp.red.conf_list, rsp.exact)
+    valid = checker.valid_list
+
+    def check(state) -> bool:
+        counter.calls += 1
+        if not satisfies(state):
+            return False
+        ser(cap, state)
+        zl = buf.tolist()
+        v = free(zl)
+        if v is None:
+            counter.calls -= 1                     # valid_list counts it
+            q = exact.get(buf.tobytes()) if exact else None
+            return valid(conf_list(zl) if q is None else q.tolist())
+        return v
+
+    check._buf = buf
+    return check
+
+
 def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter):
     """State validity on reduced states: reduced bounds, then bounds and is_valid of the full row.
 
@@ -375,6 +457,7 @@ class NativeOutcome:
     exact: bool
     difference: float
     num_states: int
+    table: bool = False          # did a slice table decide the states (TableMotionValidator)
 
 
 def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem: MotionProblem,
@@ -382,13 +465,20 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
     """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
     rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)})
     si = rsp.si
-    mv = ReducedMotionValidator(si, rsp, checker)
-    si.setStateValidityChecker(validity_fn(rsp, checker, counter))
+    table = (problem.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
+             if problem.slice_table is not None else None)
+    if table is not None:
+        mv = TableMotionValidator(si, rsp, checker, table.free)
+        si.setStateValidityChecker(table_validity_fn(rsp, checker, counter, table.free))
+    else:
+        mv = ReducedMotionValidator(si, rsp, checker)
+        si.setStateValidityChecker(validity_fn(rsp, checker, counter))
     si.setMotionValidator(mv)
     ss = og.SimpleSetup(si)
     start, goal = rsp.state(problem.init), rsp.state(problem.goal)
     ss.setStartAndGoalStates(start, goal)
-    mv.known.update({k: v.tolist() for k, v in rsp.exact.items()})
+    if table is None:
+        mv.known.update({k: v.tolist() for k, v in rsp.exact.items()})
     cls = NATIVE_CLASSES[planner_name]
     planner = getattr(og, cls)(si)
     rng = float(p.get("Range") or 0.0)
@@ -412,11 +502,11 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
             path = np.array([rsp.conf(sp.getState(i)) for i in range(sp.getStateCount())])   # ends exact
             exact = ss.haveExactSolutionPath()
             diff = float(ss.getProblemDefinition().getSolutionDifference())
-        return NativeOutcome(name, solve_time, path, exact, diff, n)
+        return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None)
     finally:
         ss.clear()
         mv.rsp = mv.checker = None          # break the Python -> SpaceInformation -> validator cycle
-        mv.known = {}
+        mv.known = mv.free = None
 
 
 __all__ = ["BACKEND", "NATIVE_CLASSES", "Reduction", "reduce_problem", "run_native"]

@@ -182,6 +182,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
             reduction = why
         elif backend == "native":
             raise PlannerError(f"no reduced-space OMPL planner for this query: {why}")
+    _use_slice_table(problem, layout, checker, reduction)
     common = dict(planner=planner, seed=seed, params=p,
                   backend=NATIVE_BACKEND if reduction is not None else entry.backend,
                   edge_resolution=_resolution_dict(res, leaf_lengths, layout),
@@ -199,6 +200,27 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
                     notes, common, reduction)
 
 
+def _use_slice_table(problem: MotionProblem, layout: Layout, checker: MotionChecker, reduction) -> None:
+    """Give the checker the collision world's slice table over the conf numbers the controls move,
+    when the world has one (a robot that only translates, see collision/cspace.py)."""
+    if problem.slice_table is None:
+        return
+    red = reduction if reduction is not None else reduce_problem(problem, layout)
+    if isinstance(red, str):
+        return
+    M = red.matrix()
+    cols = np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist()
+    if not 1 <= len(cols) <= 3:
+        return
+    E = np.zeros((layout.dim, len(cols)))
+    E[cols, range(len(cols))] = 1.0
+    base = red.base.copy()
+    base[cols] = 0.0
+    table = problem.slice_table(base, E, layout.lo[cols], layout.hi[cols])
+    if table is not None:
+        checker.use_table(table.free, cols, [(i, v) for i, v in enumerate(base.tolist()) if i not in cols])
+
+
 def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layout) -> dict:
     d = res.to_dict()
     d["leaf_lengths"] = {leaf.name: float(v) for leaf, v in zip(layout.leaves, leaf_lengths)}
@@ -209,7 +231,7 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
          notes, common, reduction=None) -> MotionResult:
     ctx = PlanningContext(problem, layout, osp, checker, sampler, vsampler, rng, problem.init, problem.goal)
     # set on the SpaceInformation itself: its binding then lets the GC see the callback cycle
-    osp.si.setStateValidityChecker(ompl_validity_fn(osp, problem.is_valid, counter))
+    osp.si.setStateValidityChecker(ompl_validity_fn(osp, checker.row_valid, counter))
     ss = og.SimpleSetup(osp.si)
     ss.setStartAndGoalStates(osp.state(problem.init), osp.state(problem.goal))
     # the reduced-space run needs this full-space setup only for simplification (its PathSimplifier)
@@ -288,7 +310,7 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
     eff = dict(p)
     if "Range" in eff and not (eff["Range"] or 0) > 0:
         eff["Range"] = layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
-    stats = {"reduced_dimension": reduction.dim}
+    stats = {"reduced_dimension": reduction.dim, "slice_table": out.table}
     result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
                   notes=tuple(notes), stats=stats, **{**common, "params": eff})
     dim = layout.dim

@@ -62,7 +62,9 @@ class MotionProblem:
     Optional fast paths (same answers as the row-by-row callables): first_invalid(rows) is the index
     of the first row is_valid rejects, in order, or -1 (the motion checker's edge test);
     controls_to_conf_batch (m, p) -> (m, d) and controls_within_bounds_batch (m, p) -> (m,) map and
-    test many control vectors at once (the samplers draw them in blocks).
+    test many control vectors at once (the samplers draw them in blocks); slice_table(a, M, lo, hi)
+    gives exact verdicts for the rows a + M z over a box of z, an object whose free(z as a list) is
+    True, False or None (undecided: ask is_valid), or None when the world has none for that slice.
     """
 
     robots: list[RobotLayout]
@@ -77,6 +79,7 @@ class MotionProblem:
     first_invalid: Callable[[np.ndarray], int] | None = None
     controls_to_conf_batch: Callable[[np.ndarray], np.ndarray] | None = None
     controls_within_bounds_batch: Callable[[np.ndarray], np.ndarray] | None = None
+    slice_table: Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], object | None] | None = None
 
     def __post_init__(self) -> None:
         self.init = np.asarray(self.init, dtype=float).ravel()

@@ -594,16 +594,39 @@ class MotionChecker:
         self._lengths_py = self.leaf_lengths.tolist()
         self.counter = counter
         self._orders: dict[int, list[float]] = {}  # nd -> check fractions in OMPL's order
+        self._free = None                          # a slice table's verdicts (use_table)
+        self._cols: list[int] = []
+        self._rest: list[tuple[int, float]] = []
+
+    def use_table(self, free: Callable[[list], bool | None], cols: list[int], rest: list[tuple[int, float]]) -> None:
+        """Let a slice table decide first: free(z) on the row's numbers at `cols`, for rows whose
+        other numbers are `rest` ((index, value) pairs); is_valid decides what it leaves open."""
+        self._free, self._cols, self._rest = free, list(cols), list(rest)
+
+    def row_valid(self, q) -> bool:
+        """is_valid of one conf row (array or list), the slice table first when there is one."""
+        if self._free is not None:
+            ql = q.tolist() if isinstance(q, np.ndarray) else q
+            v = self._table(ql)
+            if v is not None:
+                return v
+        return bool(self.is_valid(q))
+
+    def _table(self, ql: list) -> bool | None:
+        for i, v in self._rest:
+            if ql[i] != v:
+                return None
+        return self._free([ql[c] for c in self._cols])
 
     def valid(self, q: np.ndarray) -> bool:
         """Bounds + is_valid of one conf row."""
         self.counter.calls += 1
-        return self.layout.in_bounds_list(q.tolist()) and bool(self.is_valid(q))
+        return self.layout.in_bounds_list(q.tolist()) and self.row_valid(q)
 
     def valid_list(self, ql: list) -> bool:
         """valid() of a conf row given as a Python list of floats."""
         self.counter.calls += 1
-        return self.layout.in_bounds_list(ql) and bool(self.is_valid(ql))
+        return self.layout.in_bounds_list(ql) and self.row_valid(ql)
 
     def segment_count(self, a: np.ndarray, b: np.ndarray) -> int:
         """OMPL validSegmentCount(a, b)."""
@@ -627,7 +650,12 @@ class MotionChecker:
                     break
         todo = rows if limit == n else rows[:limit]
         if len(todo):
-            if self.first_invalid is not None:
+            if self._free is not None:
+                row_valid = self.row_valid
+                for i, r in enumerate(todo.tolist() if isinstance(todo, np.ndarray) else todo):
+                    if not row_valid(r):
+                        return i
+            elif self.first_invalid is not None:
                 i = self.first_invalid(todo if isinstance(todo, np.ndarray) else np.array(todo))
                 if i >= 0:
                     return int(i)
@@ -660,13 +688,18 @@ class MotionChecker:
         al, bl = a.tolist(), b.tolist()
         return self.interior_valid(al, bl, self.layout.segment_count(al, bl, self._lengths_py))
 
+    def fractions(self, nd: int) -> list[float]:
+        """The fractions of an edge's interior states of nd segments, in OMPL's bisection order."""
+        ts = self._orders.get(nd)
+        if ts is None:
+            ts = self._orders[nd] = [k / nd for k in bisection_order(nd)]
+        return ts
+
     def interior_valid(self, al: list, bl: list, nd: int) -> bool:
         """The interior states of an edge of nd segments (rows as lists), in OMPL's bisection order."""
         if nd < 2:
             return True
-        ts = self._orders.get(nd)
-        if ts is None:
-            ts = self._orders[nd] = [k / nd for k in bisection_order(nd)]
+        ts = self.fractions(nd)
         if nd > ARRAY_EDGE:
             return self._rows_valid(self.layout.interp_array(np.array(al), np.array(bl), ts))
         return self._rows_valid(self.layout.interp_lists(al, bl, ts))

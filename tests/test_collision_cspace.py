@@ -1,0 +1,197 @@
+"""Exact C-obstacle tables of translating robots (collision/cspace.py, PybulletWorld.slice_table):
+the polytopes against an independent intersection test, the tables' verdicts against pybullet's on
+corpus problems, when no table is given, and that the native planners use them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+from kauthpy.collision.cspace import EPS, SliceTable, minkowski_halfspaces, slice_polytopes
+from kauthpy.collision.pybullet_world import PybulletWorld
+from kauthpy.model.problem import load_problem
+from kauthpy.motion.native import ReducedSpace, reduce_problem
+from kauthpy.motion.planner import solve
+from kauthpy.motion.space import Layout
+from kauthpy.motion.validate import validate_path
+from kauthpy.planning import motion_problem, planner_params
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
+MODELS = SHARED / "kautham-demos" / "demos" / "models"
+corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
+
+SPASSAGE = "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml"
+ROOMS = "Table_Rooms_R2/OMPL_RRTconnect_table_rooms_R2_ab.xml"
+
+
+def hulls_meet(a: np.ndarray, b: np.ndarray) -> bool:
+    """Do the convex hulls of point sets a and b intersect?  (An LP, independent of qhull.)"""
+    na, nb = len(a), len(b)
+    # sum la_i a_i - sum lb_j b_j = 0, sum la = 1, sum lb = 1, la, lb >= 0
+    A = np.zeros((5, na + nb))
+    A[:3, :na], A[:3, na:] = a.T, -b.T
+    A[3, :na], A[4, na:] = 1.0, 1.0
+    res = linprog(np.zeros(na + nb), A_eq=A, b_eq=[0, 0, 0, 1, 1], bounds=(0, None), method="highs")
+    return res.status == 0
+
+
+def test_minkowski_halfspaces_are_the_translations_that_touch():
+    rng = np.random.default_rng(4)
+    box = np.array([[x, y, z] for x in (0, 0.2) for y in (0, 0.1) for z in (0, 0.05)], float)
+    tri = np.array([[0.5, 0.5, 0.02], [0.7, 0.45, 0.03], [0.6, 0.7, 0.01]])
+    eq = minkowski_halfspaces(tri, box)
+    assert eq is not None and np.allclose(np.linalg.norm(eq[:, :3], axis=1), 1.0)
+    agree = 0
+    for d in rng.uniform([0.1, 0.1, -0.1], [0.9, 0.9, 0.1], (400, 3)):
+        slack = (eq[:, :3] @ d + eq[:, 3]).max()
+        if abs(slack) <= EPS:
+            continue
+        assert (slack <= 0) == hulls_meet(box + d, tri), d
+        agree += 1
+    assert agree > 350
+    flat = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    assert minkowski_halfspaces(flat, flat * 0.5) is None          # coplanar: no 3-D polytope
+
+
+def test_a_slice_table_decides_like_the_polytopes_it_holds():
+    """A 2-D slice through a box-triangle C-obstacle: grid answers equal the half-space test."""
+    box = np.array([[x, y, z] for x in (0, 0.05) for y in (0, 0.05) for z in (0, 0.01)], float)
+    tri = np.array([[0.3, 0.3, -0.1], [0.6, 0.35, 0.2], [0.4, 0.7, 0.05]])
+    M = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+    lo, hi = np.zeros(2), np.ones(2)
+    polys = slice_polytopes([box], tri[None], [], M, lo, hi)
+    assert polys is not None and len(polys) == 1
+    table = SliceTable(polys, lo, hi)
+    assert table.blocked > 0 and table.mixed > 0
+    eq = minkowski_halfspaces(tri, box)
+    rng = np.random.default_rng(1)
+    for z in rng.random((3000, 2)):
+        slack = (eq[:, :3] @ (M @ z) + eq[:, 3]).max()
+        got = table.free(z.tolist())
+        if abs(slack) > EPS:
+            assert got is bool(slack > 0), (z, slack)
+        else:
+            assert got is None
+    assert table.free([-0.5, 0.5]) is None and table.free([0.5, 1.5]) is None      # off the box
+
+
+@pytest.fixture(scope="module")
+def loaded():
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            pr = load_problem(DEMOS / name, models=(MODELS,))
+            world = PybulletWorld(pr)
+            mp = motion_problem(pr, world)
+            red = reduce_problem(mp, Layout(mp.robots))
+            cache[name] = (pr, world, mp, red, ReducedSpace(red))
+        return cache[name]
+
+    yield get
+    for entry in cache.values():
+        entry[1].close()
+
+
+@corpus
+@pytest.mark.parametrize("name", [SPASSAGE, ROOMS])
+def test_table_verdicts_are_pybullets(name, loaded):
+    """Random states and states along random edges: every verdict the table gives is pybullet's."""
+    _, world, _, red, rsp = loaded(name)
+    table = world.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
+    assert table is not None and table.polytopes > 0
+    rng = np.random.default_rng(7)
+    Z = rsp.low + (rsp.high - rsp.low) * rng.random((1500, red.dim))
+    ends = rsp.low + (rsp.high - rsp.low) * rng.random((30, 2, red.dim))
+    Z = np.concatenate([Z] + [a + (b - a) * np.linspace(0, 1, 50)[:, None] for a, b in ends])
+    undecided, free = 0, 0
+    for z in Z.tolist():
+        got = table.free(z)
+        truth = world.is_valid(red.conf_list(z))
+        free += truth
+        if got is None:
+            undecided += 1
+        else:
+            assert got == truth, z
+    assert undecided <= 0.01 * len(Z)
+    assert 0.1 * len(Z) < free < 0.95 * len(Z)          # both verdicts are exercised
+
+
+@corpus
+def test_no_table_where_more_than_a_translation_varies_or_something_is_held(loaded, tmp_path):
+    _, world, mp, red, rsp = loaded(SPASSAGE)
+    M = red.matrix()
+    assert world.slice_table(red.base, M, rsp.low, rsp.high) is not None
+    turned = M.copy()
+    turned[4, 0] = 0.1                                   # a quaternion number varies too
+    assert world.slice_table(red.base, turned, rsp.low, rsp.high) is None
+    assert world.slice_table(red.base, np.zeros((len(red.base), 4)), np.zeros(4), np.ones(4)) is None
+    _, ur5, ur5_mp, ur5_red, ur5_rsp = loaded("UR5/ur5_table.xml")
+    assert ur5.slice_table(ur5_red.base, ur5_red.matrix(), ur5_rsp.low, ur5_rsp.high) is None
+    touching = PybulletWorld(world.problem, touch=0.01)
+    try:
+        assert touching.slice_table(red.base, M, rsp.low, rsp.high) is None
+    finally:
+        touching.close()
+
+
+@corpus
+def test_moving_an_obstacle_gives_a_new_table(loaded):
+    pr, world, _, red, rsp = loaded(ROOMS)
+    name = "bigbox"
+    pose = world.obstacle_pose(name)
+    try:
+        before = world.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
+        moved = pose.copy()
+        moved[0] += 20.0                                  # the scene is in centimetres
+        world.set_obstacle_pose(name, moved)
+        after = world.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
+        assert after is not None and after is not before
+        rng = np.random.default_rng(3)
+        differ = 0
+        for z in (rsp.low + (rsp.high - rsp.low) * rng.random((800, red.dim))).tolist():
+            got = after.free(z)
+            if got is not None:
+                assert got == world.is_valid(red.conf_list(z))
+                differ += got != before.free(z)
+        assert differ > 0
+    finally:
+        world.set_obstacle_pose(name, pose)
+
+
+@corpus
+def test_native_rrtconnect_on_a_table_finds_the_paths_of_the_collision_world(loaded):
+    """The same seeds with and without the table: the same verdicts, so the same trees and paths."""
+    pr, world, mp, _, _ = loaded(SPASSAGE)
+    params = planner_params(pr)
+    bare = motion_problem(pr, world)
+    bare.slice_table = None
+    for seed in (1, 4):
+        fast = solve(mp, pr.planner.name, params, seed=seed, resolution="kautham", time_limit=5.0)
+        slow = solve(bare, pr.planner.name, params, seed=seed, resolution="kautham", time_limit=5.0)
+        assert fast.stats["slice_table"] and not slow.stats["slice_table"]
+        assert fast.solved and slow.solved
+        assert np.array_equal(fast.raw_path, slow.raw_path)
+        assert validate_path(mp, fast.raw_path, fast.edge_resolution) == []
+
+
+@corpus
+def test_python_planners_on_a_table_find_the_paths_of_the_collision_world(loaded):
+    """LazyRRT (kauthpy's Python port) asks the checker, which asks the table first: same paths."""
+    pr, world, mp, _, _ = loaded(SPASSAGE)
+    lazy = load_problem(DEMOS / "Cube-sPassage_R2/OMPL_LazyRRT_bigcube-s-passage_R2.xml", models=(MODELS,))
+    params = planner_params(lazy)
+    bare = motion_problem(pr, world)
+    bare.slice_table = None
+    calls = []
+    counted = motion_problem(pr, world)
+    counted.is_valid = lambda row: calls.append(1) or world.is_valid(row)
+    fast = solve(counted, lazy.planner.name, params, seed=2, resolution="kautham", time_limit=5.0)
+    slow = solve(bare, lazy.planner.name, params, seed=2, resolution="kautham", time_limit=5.0)
+    assert fast.solved and slow.solved and fast.backend == "kauthpy"
+    assert np.array_equal(fast.raw_path, slow.raw_path)
+    assert len(calls) < 0.02 * fast.collision_checks       # the table decided nearly every state
