@@ -21,7 +21,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 EPS = 1e-5            # metres: states this close to a C-obstacle's boundary go to the collision world
-MAX_PAIRS = 20_000    # more piece-triangle pairs than this: no table (building it would cost too much)
+MAX_PAIRS = 5_000     # more piece-triangle pairs than this: no table (qhull alone would take ~0.3 s)
 CELLS = {1: 4096, 2: 256, 3: 40}   # grid cells per reduced dimension
 FLAT = 1e-12          # a half-space whose normal is this orthogonal to the motion is constant
 
@@ -127,20 +127,7 @@ class SliceTable:
                 c = cells[i * n + j]
                 if c is True or c is False:
                     return c
-                band = False
-                for rows in c:
-                    m = -math.inf
-                    for a0, a1, cc in rows:
-                        v = a0 * x + a1 * y + cc
-                        if v > m:
-                            m = v
-                            if m > eps:
-                                break
-                    if m < -eps:
-                        return False
-                    if m <= eps:
-                        band = True
-                return None if band else True
+                return decide(c, lambda r: r[0] * x + r[1] * y + r[2])
         else:
             lo1, s1 = float(self.lo[1]), 1.0 / float(self.size[1])
             lo2, s2 = float(self.lo[2]), 1.0 / float(self.size[2])
