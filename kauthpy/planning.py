@@ -10,7 +10,7 @@ from .collision.pybullet_world import PybulletWorld
 from .errors import QueryError
 from .model.problem import Problem
 from .motion.params import resolve_params
-from .motion.planner import solve
+from .motion.planner import prepare_tables, solve
 from .motion.problem import MotionProblem, RobotLayout
 from .motion.result import MotionResult
 from .motion.validate import validate_path
@@ -74,12 +74,14 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
     prepare = getattr(world, "prepare_batch", None)
     if prepare is not None:
         prepare()              # build the batch client now, not inside the first timed solve
-    return MotionProblem(robots=robot_layouts(problem), num_controls=rc.size,
+    mp = MotionProblem(robots=robot_layouts(problem), num_controls=rc.size,
                          controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
                          is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds,
                          first_invalid=getattr(world, "first_invalid", None),
                          controls_to_conf_batch=rc.conf_batch, controls_within_bounds_batch=rc.within_bounds_batch,
                          slice_table=getattr(world, "slice_table", None))
+    prepare_tables(mp)         # likewise the C-obstacle table of a robot that only translates
+    return mp
 
 
 def planner_params(problem: Problem) -> dict[str, str]:

@@ -82,11 +82,21 @@ class SliceTable:
         self.cells = cells
         self.blocked = int((state == 1).sum())
         self.mixed = sum(1 for c in cells if c.__class__ is tuple)
-        self.free = self._query()
+        self._on: dict[tuple, object] = {}
+        self.free = self.on(tuple((0.0, i, 1.0) for i in range(k)))
 
-    def _query(self):
+    def on(self, terms: tuple[tuple[float, int, float], ...]):
+        """The verdict function on other coordinates w: the table's coordinate i is b + g * w[j]
+        for terms[i] = (b, j, g) (free itself is on the table's own coordinates)."""
+        f = self._on.get(terms)
+        if f is None:
+            f = self._on[terms] = self._query(terms)
+        return f
+
+    def _query(self, terms):
         """The verdict function for this table's dimension (plain Python: it is the hot path)."""
         cells, n, eps = self.cells, self.n, EPS
+        (b0, j0, g0), *more = terms
         lo0 = float(self.lo[0])
         s0 = 1.0 / float(self.size[0])
 
@@ -108,7 +118,7 @@ class SliceTable:
 
         if self.k == 1:
             def free(zl) -> bool | None:
-                x = zl[0]
+                x = b0 + g0 * zl[j0]
                 i = int((x - lo0) * s0)
                 if i < 0 or i >= n or x < lo0:
                     return None
@@ -118,9 +128,10 @@ class SliceTable:
                 return decide(c, lambda r: r[0] * x + r[1])
         elif self.k == 2:
             lo1, s1 = float(self.lo[1]), 1.0 / float(self.size[1])
+            (b1, j1, g1), = more
 
             def free(zl) -> bool | None:
-                x, y = zl[0], zl[1]
+                x, y = b0 + g0 * zl[j0], b1 + g1 * zl[j1]
                 i, j = int((x - lo0) * s0), int((y - lo1) * s1)
                 if i < 0 or i >= n or j < 0 or j >= n or x < lo0 or y < lo1:
                     return None
@@ -131,9 +142,10 @@ class SliceTable:
         else:
             lo1, s1 = float(self.lo[1]), 1.0 / float(self.size[1])
             lo2, s2 = float(self.lo[2]), 1.0 / float(self.size[2])
+            (b1, j1, g1), (b2, j2, g2) = more
 
             def free(zl) -> bool | None:
-                x, y, w = zl[0], zl[1], zl[2]
+                x, y, w = b0 + g0 * zl[j0], b1 + g1 * zl[j1], b2 + g2 * zl[j2]
                 i, j, h = int((x - lo0) * s0), int((y - lo1) * s1), int((w - lo2) * s2)
                 if (i < 0 or i >= n or j < 0 or j >= n or h < 0 or h >= n
                         or x < lo0 or y < lo1 or w < lo2):

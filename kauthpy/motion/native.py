@@ -21,6 +21,7 @@ runs in C++.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -249,6 +250,66 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
                      leaves, acceptance, minor)
 
 
+@dataclass
+class RowTable:
+    """A slice table over the conf numbers `cols` of full rows whose other numbers are `rest`."""
+
+    table: object                            # the world's SliceTable
+    cols: list[int]
+    rest: list[tuple[int, float]]            # (index, value) of every other conf number
+    terms: list[list[tuple[int, float]]]     # per col, the (reduced coordinate, coefficient) terms
+    base: list[float]                        # per col, the map's constant
+
+    @property
+    def free(self) -> Callable[[list], bool | None]:
+        """True, False or None (undecided) for the conf numbers at cols."""
+        return self.table.free
+
+
+def row_table(problem: MotionProblem, layout: Layout, red: "Reduction | str | None" = None) -> RowTable | None:
+    """The collision world's slice table over the conf numbers the controls move, or None (no world
+    table: not a robot that only translates, see collision/cspace.py, or a map that does not reduce)."""
+    if problem.slice_table is None:
+        return None
+    red = reduce_problem(problem, layout) if red is None else red
+    if isinstance(red, str):
+        return None
+    M = red.matrix()
+    cols = np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist()
+    if not 1 <= len(cols) <= 3:
+        return None
+    E = np.zeros((layout.dim, len(cols)))
+    E[cols, range(len(cols))] = 1.0
+    base = red.base.copy()
+    base[cols] = 0.0
+    table = problem.slice_table(base, E, layout.lo[cols], layout.hi[cols])
+    if table is None:
+        return None
+    terms: list[list[tuple[int, float]]] = [[] for _ in cols]
+    for c, j, g in red._terms_py:
+        terms[cols.index(c)].append((j, g))
+    return RowTable(table, cols, [(i, v) for i, v in enumerate(base.tolist()) if i not in cols], terms,
+                    [float(red.base[c]) for c in cols])
+
+
+def reduced_free(table: RowTable) -> Callable[[list], bool | None]:
+    """table.free on reduced coordinates z: the conf numbers at its cols computed as conf_list does."""
+    if all(len(t) == 1 for t in table.terms):
+        return table.table.on(tuple((b, t[0][0], t[0][1]) for b, t in zip(table.base, table.terms)))
+    free = table.free
+    spec = list(zip(table.base, table.terms))
+
+    def on_reduced(zl: list) -> bool | None:
+        out = []
+        for v, ts in spec:
+            for j, g in ts:
+                v += g * zl[j]
+            out.append(v)
+        return free(out)
+
+    return on_reduced
+
+
 class ReducedSpace:
     """The OMPL space of a Reduction: RealVector leaves (weighted compound), box bounds, a codec."""
 
@@ -465,11 +526,11 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
     """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
     rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)})
     si = rsp.si
-    table = (problem.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
-             if problem.slice_table is not None else None)
+    table = checker.table
     if table is not None:
-        mv = TableMotionValidator(si, rsp, checker, table.free)
-        si.setStateValidityChecker(table_validity_fn(rsp, checker, counter, table.free))
+        free = reduced_free(table)
+        mv = TableMotionValidator(si, rsp, checker, free)
+        si.setStateValidityChecker(table_validity_fn(rsp, checker, counter, free))
     else:
         mv = ReducedMotionValidator(si, rsp, checker)
         si.setStateValidityChecker(validity_fn(rsp, checker, counter))

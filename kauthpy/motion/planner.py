@@ -21,7 +21,7 @@ from ompl import util as ou
 
 from kauthpy.errors import PlannerError
 from kauthpy.motion.params import SAMPLER, KauthpyWarning, resolve_params, simplify_mode
-from kauthpy.motion.native import BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, run_native
+from kauthpy.motion.native import BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, row_table, run_native
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
@@ -182,7 +182,9 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
             reduction = why
         elif backend == "native":
             raise PlannerError(f"no reduced-space OMPL planner for this query: {why}")
-    _use_slice_table(problem, layout, checker, reduction)
+    table = row_table(problem, layout, reduction)
+    if table is not None:
+        checker.use_table(table)
     common = dict(planner=planner, seed=seed, params=p,
                   backend=NATIVE_BACKEND if reduction is not None else entry.backend,
                   edge_resolution=_resolution_dict(res, leaf_lengths, layout),
@@ -200,25 +202,9 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
                     notes, common, reduction)
 
 
-def _use_slice_table(problem: MotionProblem, layout: Layout, checker: MotionChecker, reduction) -> None:
-    """Give the checker the collision world's slice table over the conf numbers the controls move,
-    when the world has one (a robot that only translates, see collision/cspace.py)."""
-    if problem.slice_table is None:
-        return
-    red = reduction if reduction is not None else reduce_problem(problem, layout)
-    if isinstance(red, str):
-        return
-    M = red.matrix()
-    cols = np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist()
-    if not 1 <= len(cols) <= 3:
-        return
-    E = np.zeros((layout.dim, len(cols)))
-    E[cols, range(len(cols))] = 1.0
-    base = red.base.copy()
-    base[cols] = 0.0
-    table = problem.slice_table(base, E, layout.lo[cols], layout.hi[cols])
-    if table is not None:
-        checker.use_table(table.free, cols, [(i, v) for i, v in enumerate(base.tolist()) if i not in cols])
+def prepare_tables(problem: MotionProblem) -> None:
+    """Build the collision world's slice table of a motion problem now (before a timed solve or a fork)."""
+    row_table(problem, Layout(problem.robots))
 
 
 def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layout) -> dict:

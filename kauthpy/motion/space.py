@@ -594,14 +594,16 @@ class MotionChecker:
         self._lengths_py = self.leaf_lengths.tolist()
         self.counter = counter
         self._orders: dict[int, list[float]] = {}  # nd -> check fractions in OMPL's order
-        self._free = None                          # a slice table's verdicts (use_table)
+        self.table = None                          # a RowTable (native.row_table) deciding first
+        self._free = None
         self._cols: list[int] = []
         self._rest: list[tuple[int, float]] = []
 
-    def use_table(self, free: Callable[[list], bool | None], cols: list[int], rest: list[tuple[int, float]]) -> None:
-        """Let a slice table decide first: free(z) on the row's numbers at `cols`, for rows whose
-        other numbers are `rest` ((index, value) pairs); is_valid decides what it leaves open."""
-        self._free, self._cols, self._rest = free, list(cols), list(rest)
+    def use_table(self, table) -> None:
+        """Let a slice table decide first: table.free(z) on the row's numbers at table.cols, for rows
+        whose other numbers are table.rest ((index, value) pairs); is_valid decides what it leaves open."""
+        self.table = table
+        self._free, self._cols, self._rest = table.free, list(table.cols), list(table.rest)
 
     def row_valid(self, q) -> bool:
         """is_valid of one conf row (array or list), the slice table first when there is one."""
