@@ -57,26 +57,37 @@ def test_minkowski_halfspaces_are_the_translations_that_touch():
     assert minkowski_halfspaces(flat, flat * 0.5) is None          # coplanar: no 3-D polytope
 
 
-def test_a_slice_table_decides_like_the_polytopes_it_holds():
-    """A 2-D slice through a box-triangle C-obstacle: grid answers equal the half-space test."""
+@pytest.mark.parametrize("M", [[[1.0], [1.0], [0.0]],
+                               [[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]],
+                               [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.2, 0.3]]], ids=["1d", "2d", "3d"])
+def test_a_slice_table_decides_like_the_polytopes_it_holds(M):
+    """A slice (1-3 dimensions) through a box-triangle C-obstacle: grid answers equal the half-space test."""
     box = np.array([[x, y, z] for x in (0, 0.05) for y in (0, 0.05) for z in (0, 0.01)], float)
     tri = np.array([[0.3, 0.3, -0.1], [0.6, 0.35, 0.2], [0.4, 0.7, 0.05]])
-    M = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
-    lo, hi = np.zeros(2), np.ones(2)
+    M = np.array(M)
+    k = M.shape[1]
+    lo, hi = np.zeros(k), np.ones(k)
     polys = slice_polytopes([box], tri[None], [], M, lo, hi)
     assert polys is not None and len(polys) == 1
     table = SliceTable(polys, lo, hi)
-    assert table.blocked > 0 and table.mixed > 0
+    assert table.mixed > 0
     eq = minkowski_halfspaces(tri, box)
     rng = np.random.default_rng(1)
-    for z in rng.random((3000, 2)):
+    verdicts = set()
+    for z in rng.random((3000, k)):
         slack = (eq[:, :3] @ (M @ z) + eq[:, 3]).max()
         got = table.free(z.tolist())
         if abs(slack) > EPS:
             assert got is bool(slack > 0), (z, slack)
+            verdicts.add(got)
         else:
             assert got is None
-    assert table.free([-0.5, 0.5]) is None and table.free([0.5, 1.5]) is None      # off the box
+    assert verdicts == {True, False}
+    assert table.free([-0.5] * k) is None and table.free([1.5] * k) is None      # off the box
+    # the same table on other coordinates: w = 2 z - 1
+    on = table.on(tuple((0.5, i, 0.5) for i in range(k)))
+    for z in rng.random((200, k)).tolist():
+        assert on([2 * v - 1 for v in z]) == table.free(z)
 
 
 @pytest.fixture(scope="module")
@@ -195,3 +206,33 @@ def test_python_planners_on_a_table_find_the_paths_of_the_collision_world(loaded
     assert fast.solved and slow.solved and fast.backend == "kauthpy"
     assert np.array_equal(fast.raw_path, slow.raw_path)
     assert len(calls) < 0.02 * fast.collision_checks       # the table decided nearly every state
+
+
+@corpus
+def test_robots_that_stay_put_are_c_obstacles_of_the_one_that_moves():
+    """Four minicubes, the first moving in x and y, the other three where the init puts them."""
+    pr = load_problem(DEMOS / "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml", models=(MODELS,))
+    world = PybulletWorld(pr)
+    try:
+        base = np.asarray(pr.conf(pr.init), float)
+        base[:2] = 0.0
+        M = np.zeros((len(base), 2))
+        M[0, 0] = M[1, 1] = 1.0
+        lo, hi = np.zeros(2), np.ones(2)
+        table = world.slice_table(base, M, lo, hi)
+        assert table is not None
+        rng = np.random.default_rng(5)
+        hits_robot, undecided = 0, 0
+        for z in rng.random((2500, 2)).tolist():
+            row = base.copy()
+            row[:2] = z
+            got = table.free(z)
+            if got is None:
+                undecided += 1
+                continue
+            assert got == world.is_valid(row), z
+            if not got:
+                hits_robot += any(c.kind == "robot-robot" for c in world.check(row).contacts)
+        assert hits_robot > 0 and undecided < 25
+    finally:
+        world.close()
