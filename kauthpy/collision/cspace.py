@@ -7,7 +7,7 @@ as in the collision world's `distance <= 0`), and touches a convex piece Q of a 
 exactly when d lies in Q ⊕ (−P).  Over a box of reduced coordinates z, with d = M z affine, each
 polytope becomes a set of half-spaces in z; a uniform grid over the box marks the cells no polytope
 reaches (free), the cells wholly inside one (blocked) and, for the others, the few polytopes to
-test.  A state within EPS of a polytope's boundary is left to the collision world (`free` gives
+test.  A state within `band` of a polytope's boundary is left to the collision world (`free` gives
 None), so every answer the table gives is the exact geometry's, the collision world's triangles and
 exact hulls being the same geometry.
 """
@@ -20,10 +20,18 @@ import math
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-EPS = 1e-5            # metres: states this close to a C-obstacle's boundary go to the collision world
+EPS = 1e-5            # states this close to a C-obstacle's boundary go to the collision world: in
+                      # model units for a scene within 1 of the origin, relative beyond (see band)
 MAX_PAIRS = 5_000     # more piece-triangle pairs than this: no table (qhull alone would take ~0.3 s)
 CELLS = {1: 4096, 2: 256, 3: 40}   # grid cells per reduced dimension
 FLAT = 1e-12          # a half-space whose normal is this orthogonal to the motion is constant
+
+
+def band(*point_sets: np.ndarray) -> float:
+    """The boundary band of a scene: EPS, times the largest coordinate of its points when above 1
+    (a scene drawn in centimetres gets the same relative band as one in metres)."""
+    scale = max((float(np.abs(p).max()) for p in point_sets if np.size(p)), default=1.0)
+    return EPS * max(1.0, scale)
 
 
 def minkowski_halfspaces(fixed: np.ndarray, moving: np.ndarray) -> np.ndarray | None:
@@ -42,7 +50,8 @@ class SliceTable:
     polytopes: per C-obstacle its half-spaces in z, an (r, k + 1) array of rows (a, c) meaning
     a·z + c <= 0, and its z bounding box (lo, hi), conservative."""
 
-    def __init__(self, polytopes: list[tuple[np.ndarray, np.ndarray, np.ndarray]], lo, hi):
+    def __init__(self, polytopes: list[tuple[np.ndarray, np.ndarray, np.ndarray]], lo, hi, eps: float = EPS):
+        self.eps = eps = float(eps)
         self.lo = np.asarray(lo, float)
         self.hi = np.asarray(hi, float)
         k = self.k = len(self.lo)
@@ -66,8 +75,8 @@ class SliceTable:
             a, c = rows[:, :k], rows[:, k]
             mid = centre @ a.T + c                               # (cells, rows)
             reach = np.abs(a) @ (0.5 * self.size)
-            inside = (mid + reach < -EPS).all(axis=1)
-            outside = (mid - reach > EPS).any(axis=1)
+            inside = (mid + reach < -eps).all(axis=1)
+            outside = (mid - reach > eps).any(axis=1)
             flat = idx @ strides
             state[flat[inside]] = 1
             for cell in flat[~inside & ~outside].tolist():
@@ -95,7 +104,7 @@ class SliceTable:
 
     def _query(self, terms):
         """The verdict function for this table's dimension (plain Python: it is the hot path)."""
-        cells, n, eps = self.cells, self.n, EPS
+        cells, n, eps = self.cells, self.n, self.eps
         (b0, j0, g0), *more = terms
         lo0 = float(self.lo[0])
         s0 = 1.0 / float(self.size[0])
@@ -158,7 +167,7 @@ class SliceTable:
 
 
 def slice_polytopes(moving: list[np.ndarray], triangles: np.ndarray, convex: list[np.ndarray],
-                    M: np.ndarray, lo: np.ndarray, hi: np.ndarray):
+                    M: np.ndarray, lo: np.ndarray, hi: np.ndarray, eps: float = EPS):
     """The C-obstacles, in reduced coordinates z over [lo, hi], of convex point sets `moving`
     (world coordinates at z = 0) translated by d = M z (M: 3 x k) among static `triangles` (m, 3, 3)
     and static convex point sets `convex`; None when some pair is degenerate or there are too many.
@@ -177,7 +186,7 @@ def slice_polytopes(moving: list[np.ndarray], triangles: np.ndarray, convex: lis
     pairs = []
     for piece in moving:
         swept_lo, swept_hi = piece.min(axis=0) + dlo, piece.max(axis=0) + dhi
-        near = np.flatnonzero(((flo <= swept_hi + EPS) & (fhi >= swept_lo - EPS)).all(axis=1))
+        near = np.flatnonzero(((flo <= swept_hi + eps) & (fhi >= swept_lo - eps)).all(axis=1))
         pairs.extend((piece, fixed_sets[i]) for i in near.tolist())
     if len(pairs) > MAX_PAIRS:
         return None
@@ -189,13 +198,13 @@ def slice_polytopes(moving: list[np.ndarray], triangles: np.ndarray, convex: lis
         a = eq[:, :3] @ M                                   # rows in z: a·z + c <= 0
         c = eq[:, 3]
         constant = np.abs(a) @ span <= FLAT
-        if (constant & (c > EPS)).any():
+        if (constant & (c > eps)).any():
             continue                                        # the slice never reaches this polytope
-        keep = ~(constant & (c < -EPS))
+        keep = ~(constant & (c < -eps))
         rows = np.column_stack([a[keep], c[keep]])
         verts = (fixed[:, None, :] - piece[None, :, :]).reshape(-1, 3) @ pinv.T
-        out.append((rows, verts.min(axis=0) - EPS, verts.max(axis=0) + EPS))
+        out.append((rows, verts.min(axis=0) - eps, verts.max(axis=0) + eps))
     return out
 
 
-__all__ = ["EPS", "SliceTable", "minkowski_halfspaces", "slice_polytopes"]
+__all__ = ["EPS", "SliceTable", "band", "minkowski_halfspaces", "slice_polytopes"]

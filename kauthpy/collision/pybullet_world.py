@@ -42,7 +42,7 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
-from .cspace import SliceTable, slice_polytopes
+from .cspace import SliceTable, band, slice_polytopes
 from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
@@ -796,8 +796,10 @@ class PybulletWorld:
                         triangles.append(v[np.asarray(mesh.faces)])
             tris = np.concatenate(triangles) if triangles else np.zeros((0, 3, 3))
             others = [q for r in self._robots if r is not rob for q in world_pieces(r)]
-            polys = slice_polytopes(world_pieces(rob), tris, others, M[rob.start:rob.start + 3], lo, hi)
-            table = None if polys is None else SliceTable(polys, lo, hi)
+            moving = world_pieces(rob)
+            eps = band(tris, *moving, *others)
+            polys = slice_polytopes(moving, tris, others, M[rob.start:rob.start + 3], lo, hi, eps)
+            table = None if polys is None else SliceTable(polys, lo, hi, eps)
         self._tables[key] = table
         return table
 
