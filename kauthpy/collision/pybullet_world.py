@@ -6,7 +6,7 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
   with collision margin 0 (or `touch` if positive), so a body inside a closed obstacle mesh,
   touching no triangle, is not a collision, as with Kautham's FCL mesh-mesh test; a big closed
   convex part of the mesh is a convex body of its own instead, with its triangles kept aside for
-  the contacts that could be a piece inside it (`_link_bodies`, `_certain`);
+  the contacts that could be a piece inside it (`_link_bodies`, `_Certainty`);
 * every robot is one pybullet multibody built from kauthpy's own kinematics (Kautham link order and
   joint origins, zero inertial offsets, so pybullet's link frames are the URDF link frames); each
   link is a compound of convex pieces (`hulls.py`) with Bullet's fixed 1 mm margin (MARGIN), which
@@ -135,6 +135,7 @@ class PybulletWorld:
         self._solid: set[int] = set()                    # static bodies of closed convex obstacle parts
         self._wmin: dict[int, float | tuple] = {}        # robot / held body -> thinnest piece (per link)
         self._concave: set[int] = set()                   # static triangle-mesh bodies
+        self._rules = _Certainty(self._dev, self._solid, self._wmin, self._margin)
         self._obstacles: dict[str, _Obstacle] = {}
         self._robots: list[_Robot] = []
         self._attached: dict[str, _Attached] = {}
@@ -203,7 +204,7 @@ class PybulletWorld:
         than on its triangles (1.8x for the TX90 among its columns).  Kautham tests triangles, so a piece
         wholly inside such a part does not touch it: with twins, each solid gets a copy of its own
         triangles outside every detection pass (twin), which decides when a piece may be inside
-        (see _certain).  The other parts stay one concave triangle mesh (twin -1).
+        (see _Certainty).  The other parts stay one concave triangle mesh (twin -1).
         """
         mesh = link_trimesh(link)
         if mesh is None:
@@ -667,7 +668,7 @@ class PybulletWorld:
 
         d is any of the query's points within the limit: deep enough, it decides; otherwise the
         exact copies are asked about the whole pair."""
-        return (_certain(d, limit, a, b, la, lb, self._dev, self._solid, self._wmin, self._margin)
+        return (self._rules.certain(d, limit, a, b, la, lb)
                 or self._confirm(a, b, la, lb) is not None)
 
     def _sync_exact(self) -> None:
@@ -956,6 +957,7 @@ class _BatchWorld:
         self.dev: dict[int, float | tuple] = {}    # robot copy -> how much its pieces were simplified
         self.wmin: dict[int, float | tuple] = {}   # robot copy -> thinnest piece per link
         self.solid: set[int] = set()               # copies of closed convex obstacle parts
+        self.rules = _Certainty(self.dev, self.solid, self.wmin, self.margin)
         self.concave: set[int] = set()
         self.obstacles: dict[str, list[int]] = {}
         self.slot_of: dict[int, int] = {}
@@ -1073,7 +1075,7 @@ class _BatchWorld:
                     if k < m:
                         pairs[k], deep[k] = found
         out = []
-        dev, solid, wmin, margin = self.dev, self.solid, self.wmin, self.margin
+        certain = self.rules.certain
         for k in range(m):
             ok = deep[k] is None
             if ok and pairs[k]:
@@ -1084,7 +1086,7 @@ class _BatchWorld:
                     if d <= limit:
                         # not sure (simplified pieces, or a piece that may be inside a convex part):
                         # the main world decides the state on its exact copies
-                        if _certain(d, limit, a, b, la, lb, dev, solid, wmin, margin):
+                        if certain(d, limit, a, b, la, lb):
                             ok = False
                         else:
                             ok = self.world.is_valid(part[k])
@@ -1166,27 +1168,37 @@ def _margin_of(margin: float | tuple, link: int) -> float:
     return margin[link + 1] if margin.__class__ is tuple else margin
 
 
-def _band(dev: dict, a: int, b: int, la: int, lb: int) -> float:
-    """How much closer than a pair's simplified pieces its exact hulls can be (0 for exact pieces)."""
-    return _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
+@dataclass
+class _Certainty:
+    """When a fresh query's contact decides a pair without the exact copies (see `certain`); it
+    reads a world's per-body records (the same dicts, kept up to date by the world)."""
 
+    dev: dict            # robot body -> how much its pieces were simplified (per link)
+    solid: set           # bodies of closed convex obstacle parts
+    wmin: dict           # robot / held body -> thinnest piece (per link)
+    margin: dict         # body -> the margin its links subtract
 
-def _certain(d: float, limit: float, a: int, b: int, la: int, lb: int, dev: dict, solid: set, wmin: dict,
-             margin: dict) -> bool:
-    """Does a pair a fresh query puts at d <= limit touch for sure?  Not when it is within the band
-    of simplified pieces, nor when a piece may lie wholly inside a closed convex obstacle part (it
-    then touches no triangle): a piece inside a convex part is at least its own thinnest width deep,
-    so a shallower contact crosses the part's surface.  Otherwise the exact copies decide."""
-    if d > limit - _band(dev, a, b, la, lb):
-        return False
-    if b in solid:
-        other, link, part = a, la, b
-    elif a in solid:
-        other, link, part = b, lb, a
-    else:
-        return True
-    depth = -d - MARGIN - margin[part]          # of the piece's core (Bullet's margins taken off)
-    return depth < 0.9 * _margin_of(wmin.get(other, 0.0), link)
+    def band(self, a: int, b: int, la: int, lb: int) -> float:
+        """How much closer than a pair's simplified pieces its exact hulls can be (0 for exact pieces)."""
+        dev = self.dev
+        return _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
+
+    def certain(self, d: float, limit: float, a: int, b: int, la: int, lb: int) -> bool:
+        """Does a pair a fresh query puts at d <= limit touch for sure?  Not when it is within the band
+        of simplified pieces, nor when a piece may lie wholly inside a closed convex obstacle part (it
+        then touches no triangle): a piece inside a convex part is at least its own thinnest width deep,
+        so a shallower contact crosses the part's surface.  Otherwise the exact copies decide."""
+        if d > limit - self.band(a, b, la, lb):
+            return False
+        solid = self.solid
+        if b in solid:
+            other, link, part = a, la, b
+        elif a in solid:
+            other, link, part = b, lb, a
+        else:
+            return True
+        depth = -d - MARGIN - self.margin[part]          # of the piece's core (Bullet's margins taken off)
+        return depth < 0.9 * _margin_of(self.wmin.get(other, 0.0), link)
 
 
 def _rigid(links, a: int, b: int) -> bool:

@@ -68,8 +68,12 @@ class UniformStream:
             v = self._buf[self._head]
             self._head += 1
             return float(v)
-        shape = (int(size),) if np.isscalar(size) else tuple(int(x) for x in size)
-        n = int(np.prod(shape)) if shape else 1
+        if isinstance(size, (int, np.integer)) or np.isscalar(size):
+            n = int(size)
+            shape = (n,)
+        else:
+            shape = tuple(int(x) for x in size)
+            n = math.prod(shape)
         self._ensure(n)
         out = self._buf[self._head:self._head + n].reshape(shape).copy()
         self._head += n
