@@ -54,6 +54,7 @@ HOT_DECAY = 1 / 16  # weight of the newest check in the hot pairs' running hit r
 TRUST = 1e-4        # a new point this far past the contact limit on an obstacle pair decides alone
 BATCH_SLOTS = 4     # states one detection pass of is_valid_batch decides (copies of every robot)
 BATCH_MAX_LINKS = 12  # batch passes only pay off for light robots (see PybulletWorld.batch_slots)
+TABLES_KEPT = 8     # slice tables a world keeps (one per obstacle placement and slice), oldest dropped
 _PARK = 1.0e4       # where unused copies wait, far from everything and from each other
 _STATIC_GROUP, _STATIC_MASK = 2, -1 ^ 2   # Bullet's filter of static bodies (StaticFilter)
 
@@ -770,7 +771,8 @@ class PybulletWorld:
         if len(robs) != 1:
             return None
         rob = robs[0]
-        key = (np.asarray(values).tobytes(), M.tobytes(), lo.tobytes(), hi.tobytes(),
+        key = (tuple(r.se3 for r in self._robots), np.asarray(values).tobytes(), M.tobytes(), lo.tobytes(),
+               hi.tobytes(),
                tuple((ob.pose.tobytes(), ob.joints.tobytes()) for ob in self._obstacles.values()))
         if key in self._tables:
             return self._tables[key]
@@ -801,6 +803,8 @@ class PybulletWorld:
             eps = band(tris, *moving, *others)
             polys = slice_polytopes(moving, tris, others, M[rob.start:rob.start + 3], lo, hi, eps)
             table = None if polys is None else SliceTable(polys, lo, hi, eps)
+        if len(self._tables) >= TABLES_KEPT:
+            self._tables.pop(next(iter(self._tables)))
         self._tables[key] = table
         return table
 
