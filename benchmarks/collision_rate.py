@@ -8,7 +8,9 @@ segments between random control vectors (what a planner's motion check asks). Va
   * kauthpy: PybulletWorld.is_valid (the planners' hot path);
   * kauthpy without the recently-colliding-pairs shortcut (hot_pairs = 0);
   * naive: in the same pybullet world, resetJointState per joint, then getClosestPoints per
-    robot link and obstacle body and per checked self pair, stopping at the first hit.
+    robot link and obstacle body and per checked self pair, stopping at the first hit;
+  * on the other problems, for a robot that only translates (the s-passage cube): its C-obstacle
+    table, which the planners ask first (pybullet deciding what it leaves open).
 Every figure is the best of R tries (the machine is shared). Prints a Markdown table with the
 machine and the command, a profile of the hot path, and writes the section "## Collision
 checking" of docs/benchmarks.md (only that section).
@@ -43,7 +45,9 @@ MODELS = SHARED / "kautham-demos" / "demos" / "models"
 DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Collision checking"
 MAIN = "UR5/ur5_table.xml"
-OTHERS = ("coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml",
+TABLE = "C-obstacle table"   # the checker variant of a robot that only translates (collision/cspace.py)
+OTHERS = ("Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml",
+          "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml",
           "Tiago_warehouse/tiago_warehouse_counterABC_full.xml",
           "TX90_R6_mobileBase/OMPL_RRT_Staubli_R6_mobileBase_two_columns.xml",
           "chess/OMPL_RRTconnect_chess_ur3_gripper_2.xml")
@@ -109,6 +113,24 @@ class NaiveChecker:
                     if pt[8] <= self.limit(rob.body, rob.body, la, lb):
                         return False
         return True
+
+
+def table_checker(problem, world: PybulletWorld):
+    """The planners' check of a robot that only translates: its C-obstacle table, pybullet where the
+    table leaves a state open or the row is off its slice; None for other robots."""
+    from kauthpy.motion.native import row_table
+    from kauthpy.motion.space import Layout
+    from kauthpy.planning import motion_problem
+    mp = motion_problem(problem, world)
+    rt = row_table(mp, Layout(mp.robots))
+    if rt is None:
+        return None
+    free, cols, rest, is_valid = rt.free, rt.cols, rt.rest, world.is_valid
+
+    def check(row) -> bool:
+        v = free([row[c] for c in cols]) if all(row[i] == x for i, x in rest) else None
+        return is_valid(row) if v is None else v
+    return check
 
 
 def rate(check, rows: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
@@ -207,6 +229,9 @@ def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) ->
         checkers = {"kauthpy": world.is_valid, "kauthpy, hot_pairs=0": cold.is_valid}
         if naive:
             checkers["naive per-joint loop"] = NaiveChecker(cold).is_valid
+        table = table_checker(problem, world)
+        if table is not None:
+            checkers[TABLE] = table
         verdicts = {}
         for load, rows in loads.items():
             for name, check in checkers.items():
@@ -262,6 +287,15 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
         for o in others:
             lines.append(f"| `{o['problem']}` | {o['rates'][('kauthpy', 'random')]:,.0f} | "
                          f"{o['rates'][('kauthpy', 'edges')]:,.0f} | {o['free']['random']:.0%} |")
+            if (TABLE, "random") in o["rates"]:
+                lines.append(f"| `{o['problem']}`, {TABLE} | {o['rates'][(TABLE, 'random')]:,.0f} | "
+                             f"{o['rates'][(TABLE, 'edges')]:,.0f} | {o['free']['random']:.0%} |")
+        wrong = [m for o in others for m in o.get("mismatch", [])]
+        lines += ["", "Verdicts differ: " + "; ".join(wrong) + "." if wrong else
+                  "Every variant gave the same verdicts as `kauthpy` on every problem. The C-obstacle "
+                  "table is what the planners ask first for a robot that only translates (README, "
+                  "Collision verdicts); it leaves a state to pybullet within 1e-5 of a C-obstacle's "
+                  "boundary."]
     lines.append("")
     return "\n".join(lines) + "\n"
 
