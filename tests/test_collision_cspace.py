@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
-from kauthpy.collision.cspace import EPS, SliceTable, minkowski_halfspaces, slice_polytopes
+from kauthpy.collision import cspace
+from kauthpy.collision.cspace import EPS, SliceTable, build_table, minkowski_halfspaces, slice_polytopes
 from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.model.problem import load_problem
 from kauthpy.motion.native import ReducedSpace, reduce_problem
@@ -84,6 +85,7 @@ def test_a_slice_table_decides_like_the_polytopes_it_holds(M):
             assert got is None
     assert verdicts == {True, False}
     assert table.free([-0.5] * k) is None and table.free([1.5] * k) is None      # off the box
+    assert build_table(polys, lo, hi) is not None
     # the same table on other coordinates: w = 2 z - 1
     on = table.on(tuple((0.5, i, 0.5) for i in range(k)))
     for z in rng.random((200, k)).tolist():
@@ -236,3 +238,13 @@ def test_robots_that_stay_put_are_c_obstacles_of_the_one_that_moves():
         assert hits_robot > 0 and undecided < 25
     finally:
         world.close()
+
+
+def test_no_table_when_laying_the_polytopes_on_the_grid_costs_too_much(monkeypatch):
+    box = np.array([[x, y, z] for x in (0, 0.05) for y in (0, 0.05) for z in (0, 0.01)], float)
+    tri = np.array([[0.3, 0.3, -0.1], [0.6, 0.35, 0.2], [0.4, 0.7, 0.05]])
+    M = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+    polys = slice_polytopes([box], tri[None], [], M, np.zeros(2), np.ones(2))
+    assert build_table(polys, np.zeros(2), np.ones(2)) is not None
+    monkeypatch.setattr(cspace, "GRID_WORK", 100.0)
+    assert build_table(polys, np.zeros(2), np.ones(2)) is None

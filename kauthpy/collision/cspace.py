@@ -25,6 +25,7 @@ EPS = 1e-5            # states this close to a C-obstacle's boundary go to the c
 MAX_PAIRS = 5_000     # more piece-triangle pairs than this: no table (qhull alone would take ~0.3 s)
 CELLS = {1: 4096, 2: 256, 3: 40}   # grid cells per reduced dimension
 FLAT = 1e-12          # a half-space whose normal is this orthogonal to the motion is constant
+GRID_WORK = 3e7       # cell-row tests a table may take to build (s-passage 1.2e6: 70 ms; Table_Rooms 1.7e7: 0.18 s)
 
 
 def band(*point_sets: np.ndarray) -> float:
@@ -65,11 +66,10 @@ class SliceTable:
         lists: dict[int, list[int]] = {}
         strides = n ** np.arange(k - 1, -1, -1)
         for p, (rows, plo, phi) in enumerate(polytopes):
-            first = np.clip(np.floor((plo - self.lo) / self.size), 0, n - 1).astype(int)
-            last = np.clip(np.floor((phi - self.lo) / self.size), 0, n - 1).astype(int)
-            if (phi < self.lo).any() or (plo > self.hi).any():
+            span = self.cells_of(plo, phi)
+            if span is None:
                 continue
-            axes = [np.arange(f, l + 1) for f, l in zip(first, last)]
+            axes = [np.arange(f, l + 1) for f, l in zip(*span)]
             idx = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, k)
             centre = self.lo + (idx + 0.5) * self.size
             a, c = rows[:, :k], rows[:, k]
@@ -93,6 +93,10 @@ class SliceTable:
         self.mixed = sum(1 for c in cells if c.__class__ is tuple)
         self._on: dict[tuple, object] = {}
         self.free = self.on(tuple((0.0, i, 1.0) for i in range(k)))
+
+    def cells_of(self, plo: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """(first, last) grid index per axis of the cells a bounding box meets, None if off the grid."""
+        return _cells_of(plo, phi, self.lo, self.hi, self.n)
 
     def on(self, terms: tuple[tuple[float, int, float], ...]):
         """The verdict function on other coordinates w: the table's coordinate i is b + g * w[j]
@@ -166,6 +170,28 @@ class SliceTable:
         return free
 
 
+def build_table(polytopes, lo, hi, eps: float = EPS) -> SliceTable | None:
+    """SliceTable(polytopes, lo, hi, eps), or None when laying them on the grid would take more than
+    GRID_WORK cell-row tests (many large C-obstacles: pybullet is then the better checker)."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    work = 0.0
+    for rows, plo, phi in polytopes:
+        span = _cells_of(plo, phi, lo, hi, CELLS[len(lo)])
+        if span is not None:
+            work += float(np.prod(span[1] - span[0] + 1)) * len(rows)
+    return SliceTable(polytopes, lo, hi, eps) if work <= GRID_WORK else None
+
+
+def _cells_of(plo, phi, lo, hi, n: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """(first, last) index per axis of the cells of an n-per-axis grid over [lo, hi] that a box meets."""
+    if (phi < lo).any() or (plo > hi).any():
+        return None
+    size = np.where(hi > lo, hi - lo, 1.0) / n
+    first = np.clip(np.floor((plo - lo) / size), 0, n - 1).astype(int)
+    last = np.clip(np.floor((phi - lo) / size), 0, n - 1).astype(int)
+    return first, last
+
+
 def slice_polytopes(moving: list[np.ndarray], triangles: np.ndarray, convex: list[np.ndarray],
                     M: np.ndarray, lo: np.ndarray, hi: np.ndarray, eps: float = EPS):
     """The C-obstacles, in reduced coordinates z over [lo, hi], of convex point sets `moving`
@@ -207,4 +233,4 @@ def slice_polytopes(moving: list[np.ndarray], triangles: np.ndarray, convex: lis
     return out
 
 
-__all__ = ["EPS", "SliceTable", "band", "minkowski_halfspaces", "slice_polytopes"]
+__all__ = ["EPS", "SliceTable", "band", "build_table", "minkowski_halfspaces", "slice_polytopes"]

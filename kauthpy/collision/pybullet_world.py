@@ -42,7 +42,7 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
-from .cspace import SliceTable, band, slice_polytopes
+from .cspace import SliceTable, band, build_table, slice_polytopes
 from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
@@ -802,7 +802,7 @@ class PybulletWorld:
             moving = world_pieces(rob)
             eps = band(tris, *moving, *others)
             polys = slice_polytopes(moving, tris, others, M[rob.start:rob.start + 3], lo, hi, eps)
-            table = None if polys is None else SliceTable(polys, lo, hi, eps)
+            table = None if polys is None else build_table(polys, lo, hi, eps)
         if len(self._tables) >= TABLES_KEPT:
             self._tables.pop(next(iter(self._tables)))
         self._tables[key] = table
