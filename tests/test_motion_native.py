@@ -138,9 +138,11 @@ def test_backend_choice(loaded):
         solve(mp, "omplPRM", {}, seed=1, time_limit=0.1, backend="native")
     with pytest.raises(PlannerError, match="backend must be"):
         solve(mp, pr.planner.name, params, seed=1, backend="fast")
-    _, _, ele = loaded("Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml")
-    with pytest.raises(PlannerError, match="no reduced-space OMPL planner"):
-        solve(ele, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native")
+    _, _, ele = loaded("Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml")     # full space, OMPL's sampler
+    assert solve(ele, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native").backend == "ompl"
+    _, _, coupled = loaded("coupledminicubes/OMPL_RRTStar_2mincubes-wall_xy.xml")
+    with pytest.raises(PlannerError, match="no reduced-space OMPL planner.*nor does OMPL's sampler"):
+        solve(coupled, "omplRRTConnect", {}, seed=1, time_limit=0.1, backend="native")
 
 
 def test_weak_coupling_of_a_rounded_rotation_stays_in_the_map(loaded):
@@ -202,3 +204,28 @@ def test_a_leaf_shorter_than_its_segment_counts_on_full_rows(name, loaded):
     assert not rsp.counts_native
     rsp = ReducedSpace(red, {leaf.name: 1e-3 for leaf in lay.leaves})
     assert rsp.counts_native
+
+
+ELE = "Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml"
+
+
+def test_which_problems_ompl_samples_as_kautham_does(loaded):
+    """Only a control set of one control per parameter over the whole box lets OMPL sample itself."""
+    from kauthpy.motion.native import uniform_box
+    _, _, ele = loaded(ELE)
+    assert uniform_box(ele, Layout(ele.robots)) is None
+    _, _, cube = loaded(SPASSAGE)
+    assert "parameter 2" in uniform_box(cube, Layout(cube.robots))      # Z is a constant there
+
+
+@pytest.mark.parametrize("planner", ["omplRRTConnect", "omplRRT"])
+def test_a_free_flying_body_runs_ompls_own_planner_on_the_full_space(planner, loaded):
+    pr, _, mp = loaded(ELE)
+    params = planner_params(pr)
+    runs = [solve(mp, planner, params, seed=2, resolution="kautham", time_limit=10.0) for _ in range(2)]
+    r = runs[0]
+    assert r.backend == "ompl" and r.solved, (r.backend, r.status)
+    assert validate_path(mp, r.path, r.edge_resolution) == []
+    assert np.array_equal(runs[1].raw_path, r.raw_path)              # seeded: the same path again
+    assert solve(mp, planner, params, seed=2, resolution="kautham", time_limit=0.05,
+                 backend="python").backend == "kauthpy"

@@ -250,6 +250,46 @@ def reduce_problem(problem: MotionProblem, layout: Layout) -> Reduction | str:
                      leaves, acceptance, minor)
 
 
+def uniform_box(problem: MotionProblem, layout: Layout) -> str | None:
+    """None when Kautham's control-set sampler draws exactly OMPL's uniform sampler of the full
+    space (every base position, rotation and joint parameter is one control c or 1 - c of its own,
+    the position box is the OMPL bounds, the Home frame unrotated, nothing frozen), so OMPL's C++
+    planners may sample it themselves; else why not (a sentence).
+
+    Uniform parameters give a uniform box of positions and joint values, and uniform X1 X2 X3 give
+    Kautham's (Kuffner's) uniformly distributed rotation, which the fixed Home rotation composed on
+    the left keeps uniform, as OMPL's SO(3) sampler draws it.
+    """
+    cs = _control_set(problem)
+    if cs is None:
+        return "the control map is not a Kautham control matrix"
+    if problem.frozen_controls is not None and np.any(problem.frozen_controls):
+        return "some controls are frozen"
+    if len(cs.bodies) != len(layout.robots):
+        return "the control set and the robots differ"
+    driven: dict[int, str] = {}
+    for body, K, off, se3, rob in zip(cs.bodies, cs.K, cs.offsets, cs.se3, layout.robots):
+        rows = list(range(6)) if se3 else []
+        rows += [6 + i for i, m in enumerate(body.movable[1:]) if m]
+        for i in rows:
+            nz = np.flatnonzero(np.abs(K[i]) > 0)
+            what = f"parameter {i} of '{body.name}'"
+            if len(nz) != 1 or abs(abs(K[i, nz[0]]) - 1.0) > 1e-12 or abs(off[i] - 0.5) > 1e-12:
+                return f"{what} is not one control c or 1 - c"
+            if int(nz[0]) in driven:
+                return f"control {int(nz[0])} drives {driven[int(nz[0])]} and {what}"
+            driven[int(nz[0])] = what
+        if se3:
+            if not np.allclose(body.home_rotation(), np.eye(3), rtol=0.0, atol=1e-12):
+                return f"the Home frame of '{body.name}' is rotated"
+            lim = np.sort(body.home_limits(), axis=1) + body.home[:3, None]
+            if np.any(lim[:, 1] - lim[:, 0] < 0.001) or not np.allclose(lim, rob.se3_bounds, rtol=1e-6, atol=0.0):
+                return f"the base positions of '{body.name}' do not span its OMPL bounds"
+    if len(driven) != cs.size:
+        return "some controls drive nothing the planner moves"
+    return None
+
+
 @dataclass
 class RowTable:
     """A slice table over the conf numbers `cols` of full rows whose other numbers are `rest`."""
@@ -570,4 +610,4 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
         mv.known = mv.free = None
 
 
-__all__ = ["BACKEND", "NATIVE_CLASSES", "Reduction", "reduce_problem", "run_native"]
+__all__ = ["BACKEND", "NATIVE_CLASSES", "Reduction", "reduce_problem", "run_native", "uniform_box"]

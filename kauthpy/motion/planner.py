@@ -21,11 +21,12 @@ from ompl import util as ou
 
 from kauthpy.errors import PlannerError
 from kauthpy.motion.params import SAMPLER, KauthpyWarning, resolve_params, simplify_mode
-from kauthpy.motion.native import BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, row_table, run_native
+from kauthpy.motion.native import (BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, row_table, run_native,
+                                   uniform_box)
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
-from kauthpy.motion.registry import PlannerEntry, available, get_planner
+from kauthpy.motion.registry import PlannerEntry, available, cpp_twin, get_planner
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
@@ -124,9 +125,11 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     "refuse" raises PlannerError when a planner that can only sample OMPL's SE3 x R^n box is
     asked to plan a problem whose control set reaches less than that box; "allow" runs it anyway
     (its path may then leave the control set; the result notes it).  backend "auto" runs OMPL's C++
-    RRT / RRTConnect on the exact reduced space of an axis-separable control map (native.py) and
-    kauthpy's Python planner otherwise; "python" always runs the Python planner; "native" refuses
-    (PlannerError) a problem or planner without the reduced space.  MotionResult.backend says which ran.
+    RRT / RRTConnect on the exact reduced space of an axis-separable control map (native.py), on the
+    full space when OMPL's own sampler draws it as Kautham's does (native.uniform_box: every
+    parameter one control of its own, e.g. a free-flying body with a free rotation), and kauthpy's
+    Python planner otherwise; "python" always runs the Python planner; "native" refuses
+    (PlannerError) a problem or planner with neither.  MotionResult.backend says which ran.
     """
     entry = get_planner(planner)
     p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
@@ -180,8 +183,11 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
                f"{planner} has no C++ counterpart on the reduced space (only {', '.join(NATIVE_CLASSES)})")
         if not isinstance(why, str):
             reduction = why
+        elif entry.name in NATIVE_CLASSES and uniform_box(problem, layout) is None:
+            entry = cpp_twin(entry)     # OMPL's own sampler is Kautham's here: its C++ planner, full space
         elif backend == "native":
-            raise PlannerError(f"no reduced-space OMPL planner for this query: {why}")
+            raise PlannerError(f"no reduced-space OMPL planner for this query: {why}; nor does OMPL's "
+                               f"sampler draw the full space as Kautham's does: {uniform_box(problem, layout)}")
     table = row_table(problem, layout, reduction)
     if table is not None:
         checker.use_table(table)

@@ -130,6 +130,12 @@ def _entries() -> dict[str, PlannerEntry]:
 
 REGISTRY: dict[str, PlannerEntry] = _entries()
 
+
+def cpp_twin(entry: PlannerEntry) -> PlannerEntry:
+    """The OMPL C++ planner a kauthpy port mirrors, sampling the full space with OMPL's own sampler."""
+    return PlannerEntry(entry.name, "ompl", entry.ompl_class, _ompl(entry.name, entry.ompl_class),
+                        entry.range_rule, False, f"OMPL {entry.ompl_class} on the full space")
+
 _NOT_IN_WHEEL = "the ompl 2.0.1 Python wheel does not bind it"
 UNSUPPORTED: dict[str, str] = {
     "omplDefault": "Kautham's OMPL base class with no planner set",
