@@ -92,29 +92,21 @@ def test_a_slice_table_decides_like_the_polytopes_it_holds(M):
         assert on([2 * v - 1 for v in z]) == table.free(z)
 
 
-@pytest.fixture(scope="module")
-def loaded():
-    cache = {}
-
+@pytest.fixture
+def sliced(loaded):
+    """name -> (Problem, world, MotionProblem, Reduction, ReducedSpace) of a corpus problem."""
     def get(name):
-        if name not in cache:
-            pr = load_problem(DEMOS / name, models=(MODELS,))
-            world = PybulletWorld(pr)
-            mp = motion_problem(pr, world)
-            red = reduce_problem(mp, Layout(mp.robots))
-            cache[name] = (pr, world, mp, red, ReducedSpace(red))
-        return cache[name]
-
-    yield get
-    for entry in cache.values():
-        entry[1].close()
+        pr, world, mp = loaded(name)
+        red = reduce_problem(mp, Layout(mp.robots))
+        return pr, world, mp, red, ReducedSpace(red)
+    return get
 
 
 @corpus
 @pytest.mark.parametrize("name", [SPASSAGE, ROOMS])
-def test_table_verdicts_are_pybullets(name, loaded):
+def test_table_verdicts_are_pybullets(name, sliced):
     """Random states and states along random edges: every verdict the table gives is pybullet's."""
-    _, world, _, red, rsp = loaded(name)
+    _, world, _, red, rsp = sliced(name)
     table = world.slice_table(red.base, red.matrix(), rsp.low, rsp.high)
     assert table is not None and table.polytopes > 0
     rng = np.random.default_rng(7)
@@ -135,15 +127,15 @@ def test_table_verdicts_are_pybullets(name, loaded):
 
 
 @corpus
-def test_no_table_where_more_than_a_translation_varies_or_something_is_held(loaded, tmp_path):
-    _, world, mp, red, rsp = loaded(SPASSAGE)
+def test_no_table_where_more_than_a_translation_varies_or_something_is_held(sliced):
+    _, world, mp, red, rsp = sliced(SPASSAGE)
     M = red.matrix()
     assert world.slice_table(red.base, M, rsp.low, rsp.high) is not None
     turned = M.copy()
     turned[4, 0] = 0.1                                   # a quaternion number varies too
     assert world.slice_table(red.base, turned, rsp.low, rsp.high) is None
     assert world.slice_table(red.base, np.zeros((len(red.base), 4)), np.zeros(4), np.ones(4)) is None
-    _, ur5, ur5_mp, ur5_red, ur5_rsp = loaded("UR5/ur5_table.xml")
+    _, ur5, ur5_mp, ur5_red, ur5_rsp = sliced("UR5/ur5_table.xml")
     assert ur5.slice_table(ur5_red.base, ur5_red.matrix(), ur5_rsp.low, ur5_rsp.high) is None
     touching = PybulletWorld(world.problem, touch=0.01)
     try:
@@ -153,8 +145,8 @@ def test_no_table_where_more_than_a_translation_varies_or_something_is_held(load
 
 
 @corpus
-def test_moving_an_obstacle_gives_a_new_table(loaded):
-    pr, world, _, red, rsp = loaded(ROOMS)
+def test_moving_an_obstacle_gives_a_new_table(sliced):
+    pr, world, _, red, rsp = sliced(ROOMS)
     name = "bigbox"
     pose = world.obstacle_pose(name)
     try:
@@ -179,7 +171,7 @@ def test_moving_an_obstacle_gives_a_new_table(loaded):
 @corpus
 def test_native_rrtconnect_on_a_table_finds_the_paths_of_the_collision_world(loaded):
     """The same seeds with and without the table: the same verdicts, so the same trees and paths."""
-    pr, world, mp, _, _ = loaded(SPASSAGE)
+    pr, world, mp = loaded(SPASSAGE)
     params = planner_params(pr)
     bare = motion_problem(pr, world)
     bare.slice_table = None
@@ -195,7 +187,7 @@ def test_native_rrtconnect_on_a_table_finds_the_paths_of_the_collision_world(loa
 @corpus
 def test_python_planners_on_a_table_find_the_paths_of_the_collision_world(loaded):
     """LazyRRT (kauthpy's Python port) asks the checker, which asks the table first: same paths."""
-    pr, world, mp, _, _ = loaded(SPASSAGE)
+    pr, world, mp = loaded(SPASSAGE)
     lazy = load_problem(DEMOS / "Cube-sPassage_R2/OMPL_LazyRRT_bigcube-s-passage_R2.xml", models=(MODELS,))
     params = planner_params(lazy)
     bare = motion_problem(pr, world)

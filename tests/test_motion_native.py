@@ -9,18 +9,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.errors import PlannerError
-from kauthpy.model.problem import load_problem
 from kauthpy.motion.native import BACKEND, ReducedSpace, reduce_problem
 from kauthpy.motion.planner import solve
 from kauthpy.motion.space import Layout
 from kauthpy.motion.validate import validate_path
-from kauthpy.planning import motion_problem, planner_params
+from kauthpy.planning import planner_params
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
 
 pytestmark = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 
@@ -29,23 +26,6 @@ TX90 = "TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml
 REDUCIBLE = {SPASSAGE: 2, "UR5/ur5_table.xml": 6, "chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml": 14,
              "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml": 8, TX90: 8}
 NOT_REDUCIBLE = {"Ele_hole_SE3/OMPL_RRTConnect_ele_hole_SE3.xml": "rotates the base"}
-
-
-@pytest.fixture(scope="module")
-def loaded():
-    """name -> (Problem, world, MotionProblem), built once; worlds closed at the end."""
-    cache = {}
-
-    def get(name):
-        if name not in cache:
-            pr = load_problem(DEMOS / name, models=(MODELS,))
-            world = PybulletWorld(pr)
-            cache[name] = (pr, world, motion_problem(pr, world))
-        return cache[name]
-
-    yield get
-    for _, world, _ in cache.values():
-        world.close()
 
 
 @pytest.mark.parametrize("name", sorted(NOT_REDUCIBLE))

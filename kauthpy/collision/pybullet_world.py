@@ -175,7 +175,7 @@ class PybulletWorld:
     # ------------------------------------------------------------------ construction
 
     def _build_obstacles(self) -> None:
-        p, cid = self._p, self._cid
+        cid = self._cid
         states = self.problem.obstacle_states()
         for body in self.problem.obstacles:
             pose, joints = states[body.name]
