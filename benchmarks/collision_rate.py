@@ -37,7 +37,7 @@ sys.path.insert(0, str(ROOT))
 from kauthpy.collision.pybullet_world import PybulletWorld  # noqa: E402
 from kauthpy.model.problem import load_problem  # noqa: E402
 
-from docsection import machine, write_section  # noqa: E402  (sibling module)
+from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
 
 SHARED = ROOT.parent / "shared"
 DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
@@ -310,18 +310,14 @@ def main(argv=None) -> int:
     if not (DEMOS / MAIN).is_file():
         print(f"the Kautham corpus is not at {SHARED}; nothing to measure", file=sys.stderr)
         return 2
-    command = "python benchmarks/collision_rate.py" + "".join(
-        f" {a}" for a in (argv if argv is not None else sys.argv[1:]))
+    command = command_line("collision_rate.py", argv)
     with tempfile.TemporaryDirectory() as tmp:
         cache = Path(tmp)
         main_row = measure(MAIN, args.states, args.repeat, True, cache)
         others = [] if args.no_others else [
             measure(p, min(args.states, 1000), max(1, args.repeat // 2), False, cache) for p in OTHERS]
     text = section(main_row, others, command, args.states, args.repeat)
-    print(text)
-    if not args.no_docs:
-        write_section(HEADING, text)
-    return 0
+    return publish(HEADING, text, args.no_docs)
 
 
 if __name__ == "__main__":

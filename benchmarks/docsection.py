@@ -7,6 +7,7 @@ import os
 import platform
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 from kauthpy.fileio import atomic_write_text
@@ -42,3 +43,16 @@ def write_section(heading: str, text: str, docs: Path = DOCS) -> None:
         new = pat.sub(lambda m: body, old, count=1) if pat.search(old) else old.rstrip("\n") + "\n\n" + body
         new = new.rstrip("\n") + "\n"
         atomic_write_text(docs, new, force=True)
+
+
+def command_line(script: str, argv: list[str] | None) -> str:
+    """The command a benchmark ran as, for its section: `python benchmarks/SCRIPT ARGS`."""
+    return f"python benchmarks/{script}" + "".join(f" {a}" for a in (argv if argv is not None else sys.argv[1:]))
+
+
+def publish(heading: str, text: str, no_docs: bool) -> int:
+    """Print a benchmark's section and, unless no_docs, write it into docs/benchmarks.md; exit code 0."""
+    print(text)
+    if not no_docs:
+        write_section(heading, text)
+    return 0

@@ -27,7 +27,7 @@ from kauthpy.model.problem import load_problem  # noqa: E402
 from kauthpy.motion.planner import solve  # noqa: E402
 from kauthpy.planning import motion_problem, planner_params  # noqa: E402
 
-from docsection import machine, write_section  # noqa: E402  (sibling module)
+from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
 
 DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 HEADING = "## Motion planning: the floor without pybullet"
@@ -108,14 +108,10 @@ def main(argv=None) -> int:
     if not DEMOS.is_dir():
         print(f"the Kautham corpus is not at {DEMOS}; nothing to measure", file=sys.stderr)
         return 2
-    command = "python benchmarks/planner_floor.py" + "".join(
-        f" {a}" for a in (argv if argv is not None else sys.argv[1:]))
+    command = command_line("planner_floor.py", argv)
     results = {name: measure(name, args.seeds) for name in PROBLEMS}
     text = section(results, command)
-    print(text)
-    if not args.no_docs:
-        write_section(HEADING, text)
-    return 0
+    return publish(HEADING, text, args.no_docs)
 
 
 if __name__ == "__main__":
