@@ -66,7 +66,7 @@ class SliceTable:
         lists: dict[int, list[int]] = {}
         strides = n ** np.arange(k - 1, -1, -1)
         for p, (rows, plo, phi) in enumerate(polytopes):
-            span = self.cells_of(plo, phi)
+            span = _cells_of(plo, phi, self.lo, self.hi, n)
             if span is None:
                 continue
             axes = [np.arange(f, l + 1) for f, l in zip(*span)]
@@ -93,10 +93,6 @@ class SliceTable:
         self.mixed = sum(1 for c in cells if c.__class__ is tuple)
         self._on: dict[tuple, object] = {}
         self.free = self.on(tuple((0.0, i, 1.0) for i in range(k)))
-
-    def cells_of(self, plo: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-        """(first, last) grid index per axis of the cells a bounding box meets, None if off the grid."""
-        return _cells_of(plo, phi, self.lo, self.hi, self.n)
 
     def on(self, terms: tuple[tuple[float, int, float], ...]):
         """The verdict function on other coordinates w: the table's coordinate i is b + g * w[j]

@@ -766,8 +766,8 @@ class PybulletWorld:
         if (self._attached or self._always or self.touch != 0.0 or M.ndim != 2
                 or M.shape[0] != len(values) or not 1 <= M.shape[1] <= 3):
             return None
-        moving = set(np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist())
-        robs = [r for r in self._robots if r.se3 and moving and moving <= {r.start, r.start + 1, r.start + 2}]
+        varying = set(np.flatnonzero(np.abs(M).max(axis=1) > 0).tolist())
+        robs = [r for r in self._robots if r.se3 and varying and varying <= {r.start, r.start + 1, r.start + 2}]
         if len(robs) != 1:
             return None
         rob = robs[0]

@@ -295,15 +295,11 @@ class RowTable:
     """A slice table over the conf numbers `cols` of full rows whose other numbers are `rest`."""
 
     table: object                            # the world's SliceTable
+    free: Callable[[list], bool | None]      # its verdict on the conf numbers at cols: True, False, None
     cols: list[int]
     rest: list[tuple[int, float]]            # (index, value) of every other conf number
     terms: list[list[tuple[int, float]]]     # per col, the (reduced coordinate, coefficient) terms
     base: list[float]                        # per col, the map's constant
-
-    @property
-    def free(self) -> Callable[[list], bool | None]:
-        """True, False or None (undecided) for the conf numbers at cols."""
-        return self.table.free
 
 
 def row_table(problem: MotionProblem, layout: Layout, red: "Reduction | str | None" = None) -> RowTable | None:
@@ -328,7 +324,7 @@ def row_table(problem: MotionProblem, layout: Layout, red: "Reduction | str | No
     terms: list[list[tuple[int, float]]] = [[] for _ in cols]
     for c, j, g in red._terms_py:
         terms[cols.index(c)].append((j, g))
-    return RowTable(table, cols, [(i, v) for i, v in enumerate(base.tolist()) if i not in cols], terms,
+    return RowTable(table, table.free, cols, [(i, v) for i, v in enumerate(base.tolist()) if i not in cols], terms,
                     [float(red.base[c]) for c in cols])
 
 
@@ -490,44 +486,15 @@ class TableMotionValidator(ob.MotionValidator):
         if nd < 2:
             return True
         valid = self._valid
-        if len(z1) == 2:
-            (x1, y1), (x2, y2) = z1, z2
-            dx, dy = x2 - x1, y2 - y1
-            for t in self.checker.fractions(nd):
-                if not valid([x1 + dx * t, y1 + dy * t]):
-                    return False
-            return True
         for t in self.checker.fractions(nd):
             if not valid([a + (b - a) * t for a, b in zip(z1, z2)]):
                 return False
         return True
 
 
-def table_validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter, free):
-    """validity_fn with a slice table deciding first (see TableMotionValidator)."""
-    satisfies, ser, cap, buf, conf_list, exact = (rsp.space.satisfiesBounds, rsp._ser, rsp._cap, rsp.buf,
-                                                  rsp.red.conf_list, rsp.exact)
-    valid = checker.valid_list
-
-    def check(state) -> bool:
-        counter.calls += 1
-        if not satisfies(state):
-            return False
-        ser(cap, state)
-        zl = buf.tolist()
-        v = free(zl)
-        if v is None:
-            counter.calls -= 1                     # valid_list counts it
-            q = exact.get(buf.tobytes()) if exact else None
-            return valid(conf_list(zl) if q is None else q.tolist())
-        return v
-
-    check._buf = buf
-    return check
-
-
-def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter):
-    """State validity on reduced states: reduced bounds, then bounds and is_valid of the full row.
+def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter, free=None):
+    """State validity on reduced states: reduced bounds, then a slice table's verdict on the reduced
+    coordinates when there is one (see TableMotionValidator), else bounds and is_valid of the full row.
 
     It holds what it needs, not `rsp`, whose SpaceInformation holds it: a cycle through C++ that
     Python's GC cannot see would leak the space (see space.ompl_validity_fn).
@@ -541,6 +508,11 @@ def validity_fn(rsp: ReducedSpace, checker: MotionChecker, counter: CheckCounter
             counter.calls += 1
             return False
         ser(cap, state)
+        if free is not None:
+            v = free(buf.tolist())
+            if v is not None:
+                counter.calls += 1
+                return v
         q = exact.get(buf.tobytes()) if exact else None
         return valid(conf_list(buf.tolist()) if q is None else q.tolist())
 
@@ -570,10 +542,10 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
     if table is not None:
         free = reduced_free(table)
         mv = TableMotionValidator(si, rsp, checker, free)
-        si.setStateValidityChecker(table_validity_fn(rsp, checker, counter, free))
     else:
+        free = None
         mv = ReducedMotionValidator(si, rsp, checker)
-        si.setStateValidityChecker(validity_fn(rsp, checker, counter))
+    si.setStateValidityChecker(validity_fn(rsp, checker, counter, free))
     si.setMotionValidator(mv)
     ss = og.SimpleSetup(si)
     start, goal = rsp.state(problem.init), rsp.state(problem.goal)

@@ -183,11 +183,14 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
                f"{planner} has no C++ counterpart on the reduced space (only {', '.join(NATIVE_CLASSES)})")
         if not isinstance(why, str):
             reduction = why
-        elif entry.name in NATIVE_CLASSES and uniform_box(problem, layout) is None:
-            entry = cpp_twin(entry)     # OMPL's own sampler is Kautham's here: its C++ planner, full space
-        elif backend == "native":
-            raise PlannerError(f"no reduced-space OMPL planner for this query: {why}; nor does OMPL's "
-                               f"sampler draw the full space as Kautham's does: {uniform_box(problem, layout)}")
+        else:
+            box = uniform_box(problem, layout) if entry.name in NATIVE_CLASSES else why
+            if box is None:
+                entry = cpp_twin(entry)     # OMPL's own sampler is Kautham's here: its C++ planner, full space
+            elif backend == "native":
+                raise PlannerError(f"no reduced-space OMPL planner for this query: {why}"
+                                   + (f"; nor does OMPL's sampler draw the full space as Kautham's does: {box}"
+                                      if entry.name in NATIVE_CLASSES else ""))
     table = row_table(problem, layout, reduction)
     if table is not None:
         checker.use_table(table)

@@ -595,30 +595,22 @@ class MotionChecker:
         self.counter = counter
         self._orders: dict[int, list[float]] = {}  # nd -> check fractions in OMPL's order
         self.table = None                          # a RowTable (native.row_table) deciding first
-        self._free = None
-        self._cols: list[int] = []
-        self._rest: list[tuple[int, float]] = []
 
     def use_table(self, table) -> None:
         """Let a slice table decide first: table.free(z) on the row's numbers at table.cols, for rows
         whose other numbers are table.rest ((index, value) pairs); is_valid decides what it leaves open."""
         self.table = table
-        self._free, self._cols, self._rest = table.free, list(table.cols), list(table.rest)
 
     def row_valid(self, q) -> bool:
         """is_valid of one conf row (array or list), the slice table first when there is one."""
-        if self._free is not None:
+        t = self.table
+        if t is not None:
             ql = q.tolist() if isinstance(q, np.ndarray) else q
-            v = self._table(ql)
-            if v is not None:
-                return v
+            if all(ql[i] == v for i, v in t.rest):
+                v = t.free([ql[c] for c in t.cols])
+                if v is not None:
+                    return v
         return bool(self.is_valid(q))
-
-    def _table(self, ql: list) -> bool | None:
-        for i, v in self._rest:
-            if ql[i] != v:
-                return None
-        return self._free([ql[c] for c in self._cols])
 
     def valid(self, q: np.ndarray) -> bool:
         """Bounds + is_valid of one conf row."""
@@ -652,7 +644,7 @@ class MotionChecker:
                     break
         todo = rows if limit == n else rows[:limit]
         if len(todo):
-            if self._free is not None:
+            if self.table is not None:
                 row_valid = self.row_valid
                 for i, r in enumerate(todo.tolist() if isinstance(todo, np.ndarray) else todo):
                     if not row_valid(r):
