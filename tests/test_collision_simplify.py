@@ -10,9 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
+from scipy.spatial import ConvexHull
 
 from kauthpy.collision.hulls import SIMPLIFY_MIN, TOLERANCE, _simplify, solid_parts
 from kauthpy.collision.pybullet_world import PybulletWorld
+from kauthpy.geometry.distance import point_triangle_distances
 from kauthpy.model.problem import load_problem
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
@@ -39,9 +41,12 @@ def test_simplified_piece_lies_inside_and_the_original_within_its_deviation(mesh
     assert all(np.min(np.linalg.norm(v - x, axis=1)) < 1e-12 for x in sv)
     simplified = trimesh.Trimesh(sv, sf)
     assert simplified.is_watertight and simplified.volume > 0
-    # and every original vertex is within d of it (outside by at most d)
-    inside = simplified.contains(v)
-    dist = trimesh.proximity.closest_point(simplified, v[~inside])[1]
+    # and every original vertex is within d of it (outside by at most d): the distance to a convex
+    # hull's surface is at least the largest plane distance, so test the planes, then the triangles
+    planes = ConvexHull(sv).equations
+    outside = (v @ planes[:, :3].T + planes[:, 3]).max(axis=1)
+    assert outside.max() <= d + 1e-12
+    dist = point_triangle_distances(v[outside > 0], sv[sf])
     assert dist.max() <= d + 1e-12
 
 

@@ -282,3 +282,23 @@ def test_bad_scale(tmp_path):
     for scale in ((1, 0, 1), (1, 2), (1, float("nan"), 1)):
         with pytest.raises(MeshError):
             load_mesh(path, scale=scale)
+
+
+def test_point_triangle_distances_match_a_dense_sampling():
+    """Each Voronoi region of a triangle (3 vertices, 3 edges, the face) gives the exact distance."""
+    from kauthpy.geometry.distance import point_triangle_distances
+    tri = np.array([[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]])
+    cases = {(0.2, 0.2, 0.5): 0.5, (-1.0, -1.0, 0.0): 2 ** 0.5, (2.0, 0.0, 0.0): 1.0, (0.0, 3.0, 4.0): 20 ** 0.5,
+             (0.5, -2.0, 0.0): 2.0, (-3.0, 0.5, 0.0): 3.0, (1.0, 1.0, 0.0): 0.5 ** 0.5}
+    got = point_triangle_distances(np.array(list(cases)), tri)
+    np.testing.assert_allclose(got, list(cases.values()), atol=1e-12)
+    rng = np.random.default_rng(0)
+    tris = rng.normal(size=(7, 3, 3))
+    pts = rng.normal(size=(50, 3)) * 2
+    u, w = np.meshgrid(np.linspace(0, 1, 301), np.linspace(0, 1, 301))
+    keep = u + w <= 1
+    u, w = u[keep], w[keep]
+    samples = np.concatenate([t[0] + np.outer(u, t[1] - t[0]) + np.outer(w, t[2] - t[0]) for t in tris])
+    dense = np.linalg.norm(pts[:, None] - samples[None], axis=2).min(axis=1)
+    exact = point_triangle_distances(pts, tris)
+    assert (exact <= dense + 1e-12).all() and np.allclose(exact, dense, atol=0.02)

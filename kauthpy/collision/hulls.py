@@ -14,6 +14,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from ..errors import MeshError, ModelError
 from ..geometry import meshes
+from ..geometry.distance import point_triangle_distances
 from ..geometry.meshes import load_mesh, primitive_mesh
 from ..model.robot import Geometry, Link
 
@@ -298,7 +299,7 @@ def _simplify(piece: Piece, tol: float) -> tuple[Piece, float]:
         out = outside.max(axis=1) > 0.0
         dist = np.zeros(len(pts))
         if out.any():
-            dist[out] = trimesh.proximity.closest_point(mesh, pts[out])[1]
+            dist[out] = point_triangle_distances(pts[out], mesh.triangles)
         if dist.max() > tol:        # near a sharp edge a point can be further than its plane
             keep.add(int(np.argmax(dist)))
             continue
