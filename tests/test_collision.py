@@ -264,6 +264,7 @@ def test_verdicts_equal_fresh_pairwise_queries(problem, cache):
                        for pt in p.getClosestPoints(ea, eb, 0.0, *links, physicsClientId=cid))
 
         def fresh() -> bool:
+            world._flush()                 # pybullet to the row is_valid saw (a compiled verdict leaves it)
             for rob in world._robots:
                 for other in world._owner:
                     if other != rob.body and touching(rob.body, other):

@@ -25,7 +25,13 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
 * `is_valid_batch` / `first_invalid` (the motion checker's edge test) decide `batch_slots` states
   per detection pass on a second DIRECT client that holds the obstacles and that many copies of
   every robot, each copy in a collision group of its own slot (`_BatchWorld`), with is_valid's rule
-  for every state: the same verdicts, fewer pybullet calls per state for light robots.
+  for every state: the same verdicts, fewer pybullet calls per state for light robots;
+* in front of all this, when the package was built with its C extension, the compiled checker
+  (`fastcheck.py`) decides each row in one C call on the same exact geometry and rules, held
+  obstacles included, and leaves to pybullet only the rows within its band of touching (1e-4 per
+  metre of the scene), where the two could differ: a world with it gives every verdict a world
+  without it (`compiled=False`) gives (benchmarks/fastcheck_agreement.py), 2-20x faster.  pybullet
+  is then moved to a row only when something reads its state (`_flush`).
 """
 
 from __future__ import annotations
@@ -43,6 +49,8 @@ from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
 from .cspace import SliceTable, band, build_table, slice_polytopes
+from .fastcheck import CompiledChecker, Held, RobotSpec, prepare, self_pairs
+from .fastcheck import available as compiled_available
 from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
 from .bullet import quiet_pybullet
@@ -112,11 +120,13 @@ class PybulletWorld:
     tolerance: how much (metres, < 0.001) a piece of many vertices may be simplified by for speed,
     the verdicts staying those of the exact pieces (0: never simplify); solids: closed convex parts
     of obstacle meshes become convex bodies for speed, the verdicts staying those of their triangles
-    (False: every obstacle is one triangle mesh).
+    (False: every obstacle is one triangle mesh); compiled: decide rows with the compiled checker
+    first (fastcheck.py), pybullet deciding only the rows it leaves undecided (False: pybullet alone).
     """
 
     def __init__(self, problem: Problem, *, touch: float = 0.0, decompose: str = "parts",
-                 cache_dir: str | Path | None = None, tolerance: float = TOLERANCE, solids: bool = True):
+                 cache_dir: str | Path | None = None, tolerance: float = TOLERANCE, solids: bool = True,
+                 compiled: bool = True):
         self._p = pybullet = quiet_pybullet()
         self.problem = problem
         self.touch = float(touch)
@@ -145,6 +155,12 @@ class PybulletWorld:
         self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
         self._batch: _BatchWorld | None = None            # the second client of is_valid_batch
         self._tables: dict[tuple, SliceTable | None] = {}  # slice_table's answers
+        self._fast: CompiledChecker | None = None         # compiled verdicts (fastcheck.py), or None
+        self._stale = False                               # pybullet is not at the row _now yet
+        self._fresh = True                                # the compiled checker has today's triangles
+        self._local: dict[str, list] = {}                 # obstacle -> per link: triangles in its frame
+        self._prepared: dict = {}                         # robot / ("held", obstacle) -> prepared pieces
+        self.undecided = 0                                # rows the compiled checker left to pybullet
         # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
         # over 4 copies decides an edge's interior states 20-50 % faster than 4 single checks for
         # the cube, the Ele_hole piece, the UR5 and the TX90 mobile base (pybullet's per-call cost
@@ -161,6 +177,8 @@ class PybulletWorld:
                                                physicsClientId=self._cid)
             self._build_obstacles()
             self._build_robots()
+            if compiled and compiled_available():
+                self._fast = self._compiled()
             if problem.attached:
                 self.set_conf(problem.conf(problem.init))
                 for a in problem.attached:
@@ -350,6 +368,10 @@ class PybulletWorld:
             now += (list(pose) if rob.se3 else []) + list(joints)
         self._row_size = start
         self._now = now
+        self._stale = True
+        if self._fast is not None:
+            for rob in self._robots:
+                self._fast.set_layout(rob.index, rob.se3, rob.start)
         self._plan = [(r.body, r.se3, r.start, r.joints, r.columns) for r in self._robots]
         self._hot.clear()
         self._seen = None
@@ -446,6 +468,7 @@ class PybulletWorld:
 
     def _apply(self, values: list) -> None:
         self._now = values
+        self._stale = False
         p, cid = self._p, self._cid
         for body, se3, s, joints, columns in self._plan:
             if se3:
@@ -483,6 +506,7 @@ class PybulletWorld:
 
     def _exact_pose(self, att: _Attached) -> None:
         """Bring an attached obstacle's recorded pose to the link's frame at the last Conf row."""
+        self._flush()
         if att.row is None:
             return
         t = self._link_frames(self._robots[att.robot], att.row)[att.link] @ att.relative
@@ -492,6 +516,7 @@ class PybulletWorld:
     def link_poses(self, robot: int = 0) -> list[np.ndarray]:
         """World 4x4 frame of every link of a robot as pybullet holds it now."""
         rob = self._robot(robot)
+        self._flush()
         p, cid = self._p, self._cid
         out = [_matrix(*p.getBasePositionAndOrientation(rob.body, physicsClientId=cid))]
         n = rob.model.dof
@@ -528,6 +553,8 @@ class PybulletWorld:
 
     def _place_obstacle(self, ob: _Obstacle) -> None:
         self._seen = None                  # its stale contact points move with it (see is_valid)
+        if ob.collision:
+            self._fresh = False            # the compiled checker's triangles, until is_valid asks
         if self._batch is not None:
             self._batch.seen = None
         if not ob.bodies:
@@ -579,6 +606,7 @@ class PybulletWorld:
             raise QueryError(f"robot '{rob.name}' has no link {link} (it has {len(rob.model.links)})")
         if obstacle in self._attached:
             raise QueryError(f"obstacle '{obstacle}' is already attached")
+        self._flush()
         if len(ob.model.links) != 1:
             raise QueryError(f"obstacle '{obstacle}' has {len(ob.model.links)} links; only a one-link "
                              "obstacle can be attached")
@@ -609,6 +637,8 @@ class PybulletWorld:
         self._attached[obstacle] = att
         self._hot.clear()
         self._seen = None
+        if self._fast is not None:
+            self._fast = self._compiled()
 
     def _touches(self, rob: _Robot, ob: _Obstacle) -> bool:
         p, cid = self._p, self._cid
@@ -639,6 +669,8 @@ class PybulletWorld:
                 p.setCollisionFilterGroupMask(static, -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
         self._seen = None
+        if self._fast is not None:
+            self._fast = self._compiled()
 
     @property
     def attached(self) -> dict[str, tuple[int, int]]:
@@ -702,9 +734,33 @@ class PybulletWorld:
             ok = False
         if not ok:
             values = self._values(values)          # raises a clear ControlError
-        self._apply(values)
         if self._always:
+            self._apply(values)
             return False
+        if self._fast is not None:
+            if not self._fresh:
+                self._refresh()
+            verdict = self._fast.verdict(values)
+            if verdict >= 0:
+                self._now, self._stale = values, True
+                return verdict == 1
+            self.undecided += 1
+        return self._decide(values)
+
+    def _fast_codes(self, rows: list, first_only: bool) -> bytes | None:
+        """The compiled checker's codes of Conf rows (see CompiledChecker.verdicts), or None without it."""
+        if self._fast is None:
+            return None
+        if not self._fresh:
+            self._refresh()
+        codes = self._fast.verdicts(np.asarray(rows, dtype=float), first_only)
+        if codes:
+            self._now, self._stale = rows[len(codes) - 1], True
+        return codes
+
+    def _decide(self, values: list) -> bool:
+        """is_valid's verdict by pybullet, for a checked Conf row."""
+        self._apply(values)
         p, cid = self._p, self._cid
         hot = self._hot
         # The hot pairs go first while what their hits save (a detection pass) outweighs what their
@@ -787,17 +843,7 @@ class PybulletWorld:
                         out.append(np.asarray(v, float) @ frame[:3, :3].T + frame[:3, 3])
                 return out
 
-            triangles = []
-            for ob in self._obstacles.values():
-                if not ob.collision:
-                    continue
-                frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
-                for link, frame in zip(ob.model.links, frames):
-                    mesh = link_trimesh(link)
-                    if mesh is not None and len(mesh.faces):
-                        v = np.asarray(mesh.vertices, float) @ frame[:3, :3].T + frame[:3, 3]
-                        triangles.append(v[np.asarray(mesh.faces)])
-            tris = np.concatenate(triangles) if triangles else np.zeros((0, 3, 3))
+            tris = self._triangles()
             others = [q for r in self._robots if r is not rob for q in world_pieces(r)]
             moving = world_pieces(rob)
             eps = band(tris, *moving, *others)
@@ -807,6 +853,54 @@ class PybulletWorld:
             self._tables.pop(next(iter(self._tables)))
         self._tables[key] = table
         return table
+
+    def _triangles(self) -> np.ndarray:
+        """(t, 3, 3) triangles of every collision obstacle not attached, as placed now."""
+        triangles = []
+        for ob in self._obstacles.values():
+            if not ob.collision or ob.name in self._attached:
+                continue
+            local = self._local.get(ob.name)
+            if local is None:
+                local = self._local[ob.name] = [_link_triangles(link) for link in ob.model.links]
+            frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
+            triangles += [t @ frame[:3, :3].T + frame[:3, 3] for t, frame in zip(local, frames) if len(t)]
+        return np.concatenate(triangles) if triangles else np.zeros((0, 3, 3))
+
+    def _refresh(self) -> None:
+        """Give the compiled checker the obstacles' triangles where they are now."""
+        self._fast.set_triangles(self._triangles())
+        self._fresh = True
+
+    def _compiled(self) -> CompiledChecker:
+        """The compiled checker of this world's robots, held and other obstacles (see fastcheck.py)."""
+        prepared = self._prepared
+        specs = []
+        for rob in self._robots:
+            links = rob.model.links
+            if rob.index not in prepared:
+                prepared[rob.index] = [prepare(self._hulls.pieces(link, exact=True)) for link in links]
+            rigid = [(a, b) for b in range(2, len(links)) for a in range(b - 1)
+                     if links[b].parent != a and _rigid(links, a, b)]
+            held = []
+            for att in self._attached.values():
+                ob = self._obstacles[att.obstacle]
+                if att.robot == rob.index and ob.collision:
+                    key = ("held", att.obstacle)
+                    if key not in prepared:
+                        prepared[key] = prepare(self._hulls.pieces(ob.model.links[0], exact=True))
+                    held.append(Held(att.link, att.relative, prepared[key]))
+            specs.append(RobotSpec(rob.model, rob.home, prepared[rob.index], self_pairs(rob.model, rigid), held))
+        fast = CompiledChecker(specs, self._triangles(), self.touch)
+        for rob in self._robots:
+            fast.set_layout(rob.index, rob.se3, rob.start)
+        self._fresh = True
+        return fast
+
+    def _flush(self) -> None:
+        """Bring pybullet to the last row checked (the compiled checker does not move it)."""
+        if self._stale and self._now:
+            self._apply(self._now)
 
     def _remember(self, key: tuple) -> None:
         hot = self._hot
@@ -839,6 +933,16 @@ class PybulletWorld:
             self.checks += len(values)
             out[:] = False
             return out
+        codes = self._fast_codes(values, first_only=False)
+        if codes is not None:
+            self.checks += len(values)
+            for i, code in enumerate(codes):
+                if code == 2:
+                    self.undecided += 1
+                    out[i] = self._decide(values[i])
+                else:
+                    out[i] = code == 1
+            return out
         batch = self._batch_world()
         if batch is None:
             for i, v in enumerate(values):
@@ -863,6 +967,17 @@ class PybulletWorld:
         if self._always:
             self.checks += 1
             return 0
+        codes = self._fast_codes(values, first_only=True)
+        if codes is not None:
+            for i, code in enumerate(codes):
+                if code == 2:
+                    self.undecided += 1
+                    code = self._decide(values[i])
+                if not code:
+                    self.checks += i + 1
+                    return i
+            self.checks += len(codes)
+            return -1
         batch = self._batch_world()
         if batch is None:
             for i, v in enumerate(values):
@@ -1203,6 +1318,14 @@ class _Certainty:
             return True
         depth = -d - MARGIN - self.margin[part]          # of the piece's core (Bullet's margins taken off)
         return depth < 0.9 * _margin_of(self.wmin.get(other, 0.0), link)
+
+
+def _link_triangles(link) -> np.ndarray:
+    """(t, 3, 3) collision triangles of an obstacle link in its own frame."""
+    mesh = link_trimesh(link)
+    if mesh is None or not len(mesh.faces):
+        return np.zeros((0, 3, 3))
+    return np.asarray(mesh.vertices, float)[np.asarray(mesh.faces)]
 
 
 def _rigid(links, a: int, b: int) -> bool:

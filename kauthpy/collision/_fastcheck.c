@@ -1,0 +1,772 @@
+/* Compiled collision verdicts for the planners' hot path (see fastcheck.py).
+ *
+ * One Checker holds robots (kinematic trees of links, each link a set of convex pieces given by
+ * their vertices in the link frame), the static obstacles' triangles (world frame, in a bounding
+ * volume hierarchy) and the robot piece pairs to test.  verdict(row) places the robots at a Conf
+ * row (forward kinematics) and decides every pair with GJK: a piece against the triangles near it
+ * (Kautham's FCL semantics: a piece wholly inside a closed obstacle mesh touches no triangle), and
+ * the listed piece pairs.  It answers 1 (every pair is farther apart than touch + eps), 0 (some pair
+ * is closer than touch - eps, or overlaps by more than eps - touch) or -1 (undecided: some pair is
+ * within eps of touching and none collides for sure; the caller then asks its exact world).
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_ITER 96
+
+typedef struct { double R[9]; double t[3]; } Tf;
+
+typedef struct {
+    int robot, link;
+    int nv;
+    double *v;            /* nv x 3, link frame */
+    int *adj_start;       /* nv + 1 */
+    int *adj;             /* neighbour vertex indices (hull edges) */
+    double c[3], r;       /* bounding sphere, link frame */
+    int last;             /* warm start of the support search */
+    /* per verdict: */
+    double wc[3];         /* sphere centre, world frame */
+    const Tf *tf;         /* its link's world transform */
+} Piece;
+
+typedef struct {
+    int nlinks;
+    int *parent, *kind;   /* kind: -1 base, 0 fixed, 1 revolute, 2 prismatic, 3 held (fixed, no value) */
+    int nq;               /* values in a Conf row after the base pose: the links of kinds 0-2 */
+    double *origin;       /* nlinks x 12 (R row-major, then t) */
+    double *axis;         /* nlinks x 3 */
+    Tf home;
+    int se3, start;
+    Tf *world;            /* nlinks */
+} Robot;
+
+typedef struct { double lo[3], hi[3]; int left, right, first, count; } Node;
+
+typedef struct {
+    PyObject_HEAD
+    double touch, eps;
+    int nrobots; Robot *robots;
+    int npieces; Piece *pieces;
+    int npairs; int *pairs;          /* 2 x npairs piece indices */
+    int ntris; double *tris;         /* ntris x 9, world frame */
+    int *order;                      /* BVH leaf order of the triangles */
+    int nnodes; Node *nodes;
+    int *stack;
+    /* the last pair that collided, tried first: kind 1 piece-triangle, 2 piece pair */
+    int hit_kind, hit_a, hit_b;
+    long long n_gjk, n_undecided, n_calls;
+} Checker;
+
+/* ------------------------------------------------------------------ small vector algebra */
+
+static inline double dot3(const double *a, const double *b) { return a[0]*b[0] + a[1]*b[1] + a[2]*b[2]; }
+static inline void sub3(const double *a, const double *b, double *o) { o[0]=a[0]-b[0]; o[1]=a[1]-b[1]; o[2]=a[2]-b[2]; }
+static inline void cross3(const double *a, const double *b, double *o) {
+    o[0] = a[1]*b[2] - a[2]*b[1]; o[1] = a[2]*b[0] - a[0]*b[2]; o[2] = a[0]*b[1] - a[1]*b[0];
+}
+static inline void copy3(const double *a, double *o) { o[0]=a[0]; o[1]=a[1]; o[2]=a[2]; }
+
+static void tf_mul(const Tf *a, const Tf *b, Tf *o) {
+    const double *A = a->R, *B = b->R;
+    double R[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            R[3*i+j] = A[3*i]*B[j] + A[3*i+1]*B[3+j] + A[3*i+2]*B[6+j];
+    double t[3];
+    for (int i = 0; i < 3; i++) t[i] = A[3*i]*b->t[0] + A[3*i+1]*b->t[1] + A[3*i+2]*b->t[2] + a->t[i];
+    memcpy(o->R, R, sizeof R);
+    memcpy(o->t, t, sizeof t);
+}
+
+static inline void tf_point(const Tf *a, const double *p, double *o) {
+    const double *R = a->R;
+    o[0] = R[0]*p[0] + R[1]*p[1] + R[2]*p[2] + a->t[0];
+    o[1] = R[3]*p[0] + R[4]*p[1] + R[5]*p[2] + a->t[1];
+    o[2] = R[6]*p[0] + R[7]*p[1] + R[8]*p[2] + a->t[2];
+}
+
+static void tf_from12(const double *m, Tf *o) { memcpy(o->R, m, 9 * sizeof(double)); memcpy(o->t, m + 9, 3 * sizeof(double)); }
+
+static void tf_pose(const double *p, Tf *o) {          /* x y z qx qy qz qw */
+    double x = p[3], y = p[4], z = p[5], w = p[6];
+    double n = sqrt(x*x + y*y + z*z + w*w);
+    if (n > 0) { x /= n; y /= n; z /= n; w /= n; }
+    double *R = o->R;
+    R[0] = 1 - 2*(y*y + z*z); R[1] = 2*(x*y - z*w);     R[2] = 2*(x*z + y*w);
+    R[3] = 2*(x*y + z*w);     R[4] = 1 - 2*(x*x + z*z); R[5] = 2*(y*z - x*w);
+    R[6] = 2*(x*z - y*w);     R[7] = 2*(y*z + x*w);     R[8] = 1 - 2*(x*x + y*y);
+    o->t[0] = p[0]; o->t[1] = p[1]; o->t[2] = p[2];
+}
+
+static void tf_joint(int kind, const double *axis, double q, Tf *o) {
+    double *R = o->R;
+    if (kind == 1) {
+        double x = axis[0], y = axis[1], z = axis[2], c = cos(q), s = sin(q), C = 1 - c;
+        R[0] = c + x*x*C;   R[1] = x*y*C - z*s; R[2] = x*z*C + y*s;
+        R[3] = y*x*C + z*s; R[4] = c + y*y*C;   R[5] = y*z*C - x*s;
+        R[6] = z*x*C - y*s; R[7] = z*y*C + x*s; R[8] = c + z*z*C;
+        o->t[0] = o->t[1] = o->t[2] = 0;
+    } else {
+        R[0] = R[4] = R[8] = 1; R[1] = R[2] = R[3] = R[5] = R[6] = R[7] = 0;
+        o->t[0] = axis[0] * q; o->t[1] = axis[1] * q; o->t[2] = axis[2] * q;
+    }
+}
+
+/* ------------------------------------------------------------------ support functions */
+
+typedef struct {
+    Piece *piece;         /* NULL: a triangle */
+    const double *tri;    /* 9 numbers, world frame */
+} Shape;
+
+static void support(const Shape *s, const double *d, double *out) {
+    if (!s->piece) {
+        const double *t = s->tri;
+        double a = dot3(d, t), b = dot3(d, t + 3), c = dot3(d, t + 6);
+        copy3(a >= b ? (a >= c ? t : t + 6) : (b >= c ? t + 3 : t + 6), out);
+        return;
+    }
+    Piece *p = s->piece;
+    const double *R = p->tf->R;
+    double dl[3] = { R[0]*d[0] + R[3]*d[1] + R[6]*d[2],
+                     R[1]*d[0] + R[4]*d[1] + R[7]*d[2],
+                     R[2]*d[0] + R[5]*d[1] + R[8]*d[2] };
+    const double *v = p->v;
+    int best = p->last;
+    double bv = dot3(dl, v + 3*best);
+    if (p->nv <= 48 || !p->adj) {
+        for (int i = 0; i < p->nv; i++) {
+            double x = dot3(dl, v + 3*i);
+            if (x > bv) { bv = x; best = i; }
+        }
+    } else {                                   /* hill climbing on the hull's vertex graph */
+        int moved = 1;
+        while (moved) {
+            moved = 0;
+            int from = best, end = p->adj_start[from + 1];
+            for (int k = p->adj_start[from]; k < end; k++) {
+                int j = p->adj[k];
+                double x = dot3(dl, v + 3*j);
+                if (x > bv) { bv = x; best = j; moved = 1; }
+            }
+        }
+    }
+    p->last = best;
+    tf_point(p->tf, v + 3*best, out);
+}
+
+/* ------------------------------------------------------------------ GJK */
+
+/* Closest point to the origin on segment (a, b): sets v, keeps in W the vertices that support it. */
+static int closest_segment(double W[4][3], double *v) {
+    double ab[3]; sub3(W[1], W[0], ab);
+    double den = dot3(ab, ab);
+    double t = den > 0 ? -dot3(W[0], ab) / den : 1.0;
+    if (t <= 0) { copy3(W[0], v); return 1; }
+    if (t >= 1) { copy3(W[1], W[0]); copy3(W[1], v); return 1; }
+    for (int i = 0; i < 3; i++) v[i] = W[0][i] + t * ab[i];
+    return 2;
+}
+
+/* Closest point to the origin on triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5). */
+static int closest_triangle(double W[4][3], double *v) {
+    double *a = W[0], *b = W[1], *c = W[2];
+    double ab[3], ac[3]; sub3(b, a, ab); sub3(c, a, ac);
+    double d1 = -dot3(ab, a), d2 = -dot3(ac, a);
+    if (d1 <= 0 && d2 <= 0) { copy3(a, v); return 1; }
+    double d3 = -dot3(ab, b), d4 = -dot3(ac, b);
+    if (d3 >= 0 && d4 <= d3) { copy3(b, W[0]); copy3(b, v); return 1; }
+    double vc = d1*d4 - d3*d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0 && d1 - d3 > 0) {
+        double t = d1 / (d1 - d3);
+        for (int i = 0; i < 3; i++) v[i] = a[i] + t * ab[i];
+        return 2;
+    }
+    double d5 = -dot3(ab, c), d6 = -dot3(ac, c);
+    if (d6 >= 0 && d5 <= d6) { copy3(c, W[0]); copy3(c, v); return 1; }
+    double vb = d5*d2 - d1*d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0 && d2 - d6 > 0) {
+        double t = d2 / (d2 - d6);
+        for (int i = 0; i < 3; i++) v[i] = a[i] + t * ac[i];
+        copy3(c, W[1]);
+        return 2;
+    }
+    double va = d3*d6 - d5*d4;
+    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0 && (d4 - d3) + (d5 - d6) > 0) {
+        double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        for (int i = 0; i < 3; i++) v[i] = b[i] + t * (c[i] - b[i]);
+        copy3(b, W[0]); copy3(c, W[1]);
+        return 2;
+    }
+    double den = va + vb + vc;
+    if (!(den > 0)) {                  /* degenerate: the best of its edges */
+        double best = INFINITY, bv[3] = {0, 0, 0}, E[2][3] = {{0, 0, 0}, {0, 0, 0}};
+        int bn = 0;
+        int e[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+        for (int k = 0; k < 3; k++) {
+            double T[4][3], x[3];
+            copy3(W[e[k][0]], T[0]); copy3(W[e[k][1]], T[1]);
+            int n = closest_segment(T, x);
+            double dd = dot3(x, x);
+            if (dd < best) { best = dd; copy3(x, bv); bn = n; copy3(T[0], E[0]); copy3(T[1], E[1]); }
+        }
+        copy3(E[0], W[0]); copy3(E[1], W[1]); copy3(bv, v);
+        return bn;
+    }
+    double s = vb / den, t = vc / den;
+    for (int i = 0; i < 3; i++) v[i] = a[i] + s * ab[i] + t * ac[i];
+    return 3;
+}
+
+/* Closest point to the origin on tetrahedron W; 4 when the origin is inside (then *depth is its
+ * distance to the nearest face: the shapes overlap by at least that much). */
+static int closest_tetra(double W[4][3], double *v, double *depth) {
+    static const int F[4][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 3, 2, 0}};
+    double best = INFINITY, bv[3] = {0, 0, 0}, BW[4][3];
+    int bn = -1, inside = 1;
+    double dmin = INFINITY;
+    for (int f = 0; f < 4; f++) {
+        const double *a = W[F[f][0]], *b = W[F[f][1]], *c = W[F[f][2]], *d = W[F[f][3]];
+        double ab[3], ac[3], n[3], ad[3];
+        sub3(b, a, ab); sub3(c, a, ac); cross3(ab, ac, n);
+        sub3(d, a, ad);
+        double sp = -dot3(a, n), sd = dot3(ad, n);
+        double nn = sqrt(dot3(n, n));
+        int outside;
+        if (!(fabs(sd) > 1e-14 * nn * (sqrt(dot3(ad, ad)) + 1e-300))) outside = 1;   /* flat */
+        else outside = sp * sd < 0;
+        if (!outside) {
+            if (nn > 0) { double h = fabs(sp) / nn; if (h < dmin) dmin = h; }
+            else dmin = 0;
+            continue;
+        }
+        inside = 0;
+        double T[4][3], x[3];
+        copy3(a, T[0]); copy3(b, T[1]); copy3(c, T[2]);
+        int k = closest_triangle(T, x);
+        double dd = dot3(x, x);
+        if (dd < best) { best = dd; copy3(x, bv); bn = k; memcpy(BW, T, sizeof T); }
+    }
+    if (inside) { *depth = dmin; return 4; }
+    memcpy(W, BW, sizeof BW);
+    copy3(bv, v);
+    return bn;
+}
+
+/* 1: farther apart than hi; 0: closer than lo (or overlapping by more than -lo); -1: undecided. */
+static int gjk(const Shape *A, const Shape *B, double lo, double hi, const double *guess) {
+    double W[4][3], v[3], a[3], b[3], d[3];
+    double lb = 0.0;                   /* best lower bound on the distance */
+    int n = 0;
+    d[0] = guess[0]; d[1] = guess[1]; d[2] = guess[2];
+    if (dot3(d, d) == 0) d[0] = 1;
+    {
+        double nd[3] = {-d[0], -d[1], -d[2]};
+        support(A, d, a); support(B, nd, b);
+        sub3(a, b, v);
+    }
+    double hi2 = hi > 0 ? hi * hi : 0.0;
+    double prev = INFINITY;
+    for (int it = 0; it < MAX_ITER; it++) {
+        double vv = dot3(v, v);
+        if (vv <= 1e-30) return lo >= 0 ? 0 : -1;          /* touching: distance 0 */
+        double nv[3] = {-v[0], -v[1], -v[2]};
+        support(A, nv, a); support(B, v, b);
+        double w[3]; sub3(a, b, w);
+        double vw = dot3(v, w);
+        if (vw > 0) {
+            if (vw * vw > vv * hi2 && hi >= 0) return 1;      /* a separating plane farther than hi */
+            double l = vw / sqrt(vv);
+            if (l > lb) lb = l;
+        }
+        if (vv - vw <= 1e-12 * vv) break;                     /* converged: distance ~ |v| */
+        for (int k = 0; k < n; k++)
+            if (W[k][0] == w[0] && W[k][1] == w[1] && W[k][2] == w[2]) goto done;
+        copy3(w, W[n]); n++;
+        double depth = 0;
+        switch (n) {
+        case 2: n = closest_segment(W, v); break;
+        case 3: n = closest_triangle(W, v); break;
+        case 4: n = closest_tetra(W, v, &depth); break;
+        default: n = 1; copy3(w, v);
+        }
+        if (n == 4) return -depth <= lo ? 0 : -1;
+        vv = dot3(v, v);
+        if (sqrt(vv) <= lo) return 0;
+        if (!(vv < prev * (1 - 1e-14))) break;                /* no progress */
+        prev = vv;
+    }
+done:
+    {
+        double dist = sqrt(dot3(v, v));
+        if (lb > hi) return 1;
+        if (dist <= lo) return 0;
+        return -1;
+    }
+}
+
+/* ------------------------------------------------------------------ bounding volumes */
+
+static void tri_box(const double *t, double *lo, double *hi) {
+    for (int i = 0; i < 3; i++) {
+        lo[i] = fmin(t[i], fmin(t[3 + i], t[6 + i]));
+        hi[i] = fmax(t[i], fmax(t[3 + i], t[6 + i]));
+    }
+}
+
+static int build_node(Checker *c, int first, int count, int *next) {
+    int id = (*next)++;
+    Node *nd = &c->nodes[id];
+    for (int i = 0; i < 3; i++) { nd->lo[i] = INFINITY; nd->hi[i] = -INFINITY; }
+    for (int k = first; k < first + count; k++) {
+        double lo[3], hi[3];
+        tri_box(c->tris + 9 * c->order[k], lo, hi);
+        for (int i = 0; i < 3; i++) { nd->lo[i] = fmin(nd->lo[i], lo[i]); nd->hi[i] = fmax(nd->hi[i], hi[i]); }
+    }
+    nd->first = first; nd->count = count; nd->left = nd->right = -1;
+    if (count <= 4) return id;
+    int ax = 0;
+    double ext = -1;
+    for (int i = 0; i < 3; i++) if (nd->hi[i] - nd->lo[i] > ext) { ext = nd->hi[i] - nd->lo[i]; ax = i; }
+    /* partial sort by centroid on the widest axis (insertion into halves around the median) */
+    int *o = c->order + first;
+    double mid = 0.5 * (nd->lo[ax] + nd->hi[ax]);
+    int i = 0, j = count - 1;
+    while (i <= j) {
+        const double *t = c->tris + 9 * o[i];
+        double cen = (t[ax] + t[3 + ax] + t[6 + ax]) / 3.0;
+        if (cen < mid) i++;
+        else { int s = o[i]; o[i] = o[j]; o[j] = s; j--; }
+    }
+    if (i == 0 || i == count) i = count / 2;                  /* all on one side: split the list */
+    int l = build_node(c, first, i, next);
+    int r = build_node(c, first + i, count - i, next);
+    nd = &c->nodes[id];
+    nd->left = l; nd->right = r;
+    return id;
+}
+
+static inline int sphere_box(const double *c, double r, const double *lo, const double *hi) {
+    double d = 0;
+    for (int i = 0; i < 3; i++) {
+        double e = c[i] < lo[i] ? lo[i] - c[i] : c[i] > hi[i] ? c[i] - hi[i] : 0;
+        d += e * e;
+    }
+    return d <= r * r;
+}
+
+/* ------------------------------------------------------------------ the verdict */
+
+static int piece_triangle(Checker *c, Piece *p, int t, double lo, double hi) {
+    Shape A = {p, NULL}, B = {NULL, c->tris + 9 * t};
+    const double *tri = B.tri;
+    double g[3] = {(tri[0] + tri[3] + tri[6]) / 3 - p->wc[0], (tri[1] + tri[4] + tri[7]) / 3 - p->wc[1],
+                   (tri[2] + tri[5] + tri[8]) / 3 - p->wc[2]};
+    c->n_gjk++;
+    return gjk(&A, &B, lo, hi, g);
+}
+
+static int piece_pair(Checker *c, int k, double lo, double hi) {
+    Piece *p = &c->pieces[c->pairs[2*k]], *q = &c->pieces[c->pairs[2*k + 1]];
+    double g[3]; sub3(q->wc, p->wc, g);
+    double reach = p->r + q->r + hi;
+    if (dot3(g, g) > reach * reach) return 1;
+    Shape A = {p, NULL}, B = {q, NULL};
+    c->n_gjk++;
+    return gjk(&A, &B, lo, hi, g);
+}
+
+/* The triangles near piece p: 1, 0 or -1 as for the whole verdict. */
+static int piece_obstacles(Checker *c, int pi, double lo, double hi) {
+    if (!c->nnodes) return 1;
+    Piece *p = &c->pieces[pi];
+    double reach = p->r + hi;
+    int top = 0, out = 1;
+    c->stack[top++] = 0;
+    while (top) {
+        Node *nd = &c->nodes[c->stack[--top]];
+        if (!sphere_box(p->wc, reach, nd->lo, nd->hi)) continue;
+        if (nd->left < 0) {
+            for (int k = nd->first; k < nd->first + nd->count; k++) {
+                int t = c->order[k];
+                double blo[3], bhi[3];
+                tri_box(c->tris + 9 * t, blo, bhi);
+                if (!sphere_box(p->wc, reach, blo, bhi)) continue;
+                int r = piece_triangle(c, p, t, lo, hi);
+                if (r == 0) { c->hit_kind = 1; c->hit_a = pi; c->hit_b = t; return 0; }
+                if (r < 0) out = -1;
+            }
+        } else {
+            c->stack[top++] = nd->left;
+            c->stack[top++] = nd->right;
+        }
+    }
+    return out;
+}
+
+static int get_buffer(PyObject *obj, Py_buffer *view, Py_ssize_t itemsize, const char *what);
+
+/* The robots at a Conf row of n numbers: forward kinematics, the pieces' world spheres. */
+static int place_values(Checker *c, const double *vals, Py_ssize_t n) {
+    for (int r = 0; r < c->nrobots; r++) {
+        Robot *rb = &c->robots[r];
+        int s = rb->start, need = s + 7 * rb->se3 + rb->nq;
+        if (need > n) {
+            PyErr_Format(PyExc_ValueError, "a Conf row of %d numbers is too short for this layout", (int)n);
+            return -1;
+        }
+        if (rb->se3) tf_pose(vals + s, &rb->world[0]);
+        else rb->world[0] = rb->home;
+        const double *q = vals + s + 7 * rb->se3 - 1;
+        for (int k = 1; k < rb->nlinks; k++) {
+            Tf o, m;
+            tf_from12(rb->origin + 12 * k, &o);
+            tf_mul(&rb->world[rb->parent[k]], &o, &m);
+            if (rb->kind[k] == 0 || rb->kind[k] == 3 || q[k] == 0.0) rb->world[k] = m;
+            else {
+                Tf j;
+                tf_joint(rb->kind[k], rb->axis + 3 * k, q[k], &j);
+                tf_mul(&m, &j, &rb->world[k]);
+            }
+        }
+    }
+    for (int i = 0; i < c->npieces; i++) {
+        Piece *p = &c->pieces[i];
+        p->tf = &c->robots[p->robot].world[p->link];
+        tf_point(p->tf, p->c, p->wc);
+    }
+    return 0;
+}
+
+static int place(Checker *c, PyObject *row) {
+    PyObject *seq = PySequence_Fast(row, "a Conf row must be a sequence of numbers");
+    if (!seq) return -1;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+    PyObject **items = PySequence_Fast_ITEMS(seq);
+    double buf[64], *vals = buf;
+    if (n > 64 && !(vals = (double *)malloc(n * sizeof(double)))) { Py_DECREF(seq); PyErr_NoMemory(); return -1; }
+    int out = 0;
+    for (Py_ssize_t i = 0; i < n && !out; i++) {
+        vals[i] = PyFloat_AsDouble(items[i]);
+        if (vals[i] == -1.0 && PyErr_Occurred()) out = -1;
+    }
+    Py_DECREF(seq);
+    if (!out) out = place_values(c, vals, n);
+    if (vals != buf) free(vals);
+    return out;
+}
+
+/* 1, 0 or -1 for the row the robots were placed at. */
+static int decide(Checker *c) {
+    c->n_calls++;
+    double lo = c->touch - c->eps, hi = c->touch + c->eps;
+    int out = 1;
+    /* the last colliding pair first: planners extend into the same obstacle many times in a row */
+    if (c->hit_kind == 1 && c->hit_a < c->npieces && c->hit_b < c->ntris) {
+        Piece *p = &c->pieces[c->hit_a];
+        double blo[3], bhi[3];
+        tri_box(c->tris + 9 * c->hit_b, blo, bhi);
+        if (sphere_box(p->wc, p->r + hi, blo, bhi) && piece_triangle(c, p, c->hit_b, lo, hi) == 0)
+            return 0;
+    } else if (c->hit_kind == 2 && c->hit_a < c->npairs) {
+        if (piece_pair(c, c->hit_a, lo, hi) == 0) return 0;
+    }
+    for (int k = 0; k < c->npairs; k++) {
+        int r = piece_pair(c, k, lo, hi);
+        if (r == 0) { c->hit_kind = 2; c->hit_a = k; return 0; }
+        if (r < 0) out = -1;
+    }
+    for (int i = 0; i < c->npieces; i++) {
+        int r = piece_obstacles(c, i, lo, hi);
+        if (r == 0) return 0;
+        if (r < 0) out = -1;
+    }
+    if (out < 0) c->n_undecided++;
+    return out;
+}
+
+static PyObject *Checker_verdict(Checker *c, PyObject *row) {
+    if (place(c, row) < 0) return NULL;
+    return PyLong_FromLong(decide(c));
+}
+
+/* verdicts(rows float64[m x d], d, first_only) -> bytes of m codes (0 colliding, 1 free, 2 undecided);
+ * with first_only the codes stop after the first colliding row. */
+static PyObject *Checker_verdicts(Checker *c, PyObject *args) {
+    PyObject *obj;
+    int d, first_only;
+    if (!PyArg_ParseTuple(args, "Oip", &obj, &d, &first_only)) return NULL;
+    Py_buffer b;
+    if (get_buffer(obj, &b, 8, "rows") < 0) return NULL;
+    Py_ssize_t m = d > 0 ? b.len / (8 * (Py_ssize_t)d) : 0;
+    if (d <= 0 || b.len != 8 * (Py_ssize_t)d * m) {
+        PyBuffer_Release(&b);
+        PyErr_SetString(PyExc_ValueError, "verdicts: the buffer is not m rows of d numbers");
+        return NULL;
+    }
+    char *codes = (char *)malloc(m ? m : 1);
+    if (!codes) { PyBuffer_Release(&b); return PyErr_NoMemory(); }
+    Py_ssize_t k = 0;
+    const double *rows = (const double *)b.buf;
+    for (; k < m; k++) {
+        if (place_values(c, rows + k * d, d) < 0) { free(codes); PyBuffer_Release(&b); return NULL; }
+        int v = decide(c);
+        codes[k] = (char)(v < 0 ? 2 : v);
+        if (first_only && v == 0) { k++; break; }
+    }
+    PyBuffer_Release(&b);
+    PyObject *res = PyBytes_FromStringAndSize(codes, k);
+    free(codes);
+    return res;
+}
+
+/* ------------------------------------------------------------------ construction */
+
+static int get_buffer(PyObject *obj, Py_buffer *view, Py_ssize_t itemsize, const char *what) {
+    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS) < 0) return -1;
+    if (view->len % itemsize) {
+        PyBuffer_Release(view);
+        PyErr_Format(PyExc_ValueError, "%s: %zd bytes is not a whole number of %zd-byte items", what,
+                     view->len, itemsize);
+        return -1;
+    }
+    return 0;
+}
+
+static void *copy_buffer(Py_buffer *view) {
+    void *p = malloc(view->len ? view->len : 1);
+    if (p) memcpy(p, view->buf, view->len);
+    return p;
+}
+
+/* add_robot(home, parents, kinds, origins, axes): float64 home[12], int32 parents[n], int32 kinds[n],
+ * float64 origins[12 n], float64 axes[3 n]; returns the robot's index.  Links of kind 3 (last) are
+ * held obstacles: fixed to their parent, with no value in a Conf row. */
+static PyObject *Checker_add_robot(Checker *c, PyObject *args) {
+    PyObject *oh, *op, *ok, *oo, *oa;
+    if (!PyArg_ParseTuple(args, "OOOOO", &oh, &op, &ok, &oo, &oa)) return NULL;
+    Py_buffer h, p, k, o, a;
+    if (get_buffer(oh, &h, 8, "home") < 0) return NULL;
+    if (get_buffer(op, &p, 4, "parents") < 0) { PyBuffer_Release(&h); return NULL; }
+    if (get_buffer(ok, &k, 4, "kinds") < 0) { PyBuffer_Release(&h); PyBuffer_Release(&p); return NULL; }
+    if (get_buffer(oo, &o, 8, "origins") < 0) { PyBuffer_Release(&h); PyBuffer_Release(&p); PyBuffer_Release(&k); return NULL; }
+    if (get_buffer(oa, &a, 8, "axes") < 0) {
+        PyBuffer_Release(&h); PyBuffer_Release(&p); PyBuffer_Release(&k); PyBuffer_Release(&o); return NULL;
+    }
+    int n = (int)(p.len / 4);
+    PyObject *res = NULL;
+    if (h.len != 12 * 8 || k.len != 4 * n || o.len != 12 * 8 * n || a.len != 3 * 8 * n || n < 1) {
+        PyErr_SetString(PyExc_ValueError, "add_robot: inconsistent array sizes");
+        goto out;
+    }
+    const int *par = (const int *)p.buf, *kd = (const int *)k.buf;
+    int nq = 0;
+    for (int i = 1; i < n; i++) {
+        if (par[i] < 0 || par[i] >= i) { PyErr_SetString(PyExc_ValueError, "add_robot: a parent must come first"); goto out; }
+        if (kd[i] < 0 || kd[i] > 3 || (kd[i] != 3 && nq != i - 1)) {
+            PyErr_SetString(PyExc_ValueError, "add_robot: link kinds 0-2, then the held links (3)");
+            goto out;
+        }
+        if (kd[i] != 3) nq++;
+    }
+    Robot *rs = realloc(c->robots, (c->nrobots + 1) * sizeof(Robot));
+    if (!rs) { PyErr_NoMemory(); goto out; }
+    c->robots = rs;
+    Robot *rb = &rs[c->nrobots];
+    memset(rb, 0, sizeof *rb);
+    rb->nlinks = n;
+    rb->nq = nq;
+    rb->parent = copy_buffer(&p); rb->kind = copy_buffer(&k);
+    rb->origin = copy_buffer(&o); rb->axis = copy_buffer(&a);
+    rb->world = calloc(n, sizeof(Tf));
+    tf_from12((const double *)h.buf, &rb->home);
+    res = PyLong_FromLong(c->nrobots++);
+out:
+    PyBuffer_Release(&h); PyBuffer_Release(&p); PyBuffer_Release(&k); PyBuffer_Release(&o); PyBuffer_Release(&a);
+    return res;
+}
+
+/* add_piece(robot, link, vertices float64[3 m], adj_start int32[m + 1], adj int32[e]) -> index */
+static PyObject *Checker_add_piece(Checker *c, PyObject *args) {
+    int robot, link;
+    PyObject *ov, *os, *oj;
+    if (!PyArg_ParseTuple(args, "iiOOO", &robot, &link, &ov, &os, &oj)) return NULL;
+    if (robot < 0 || robot >= c->nrobots || link < 0 || link >= c->robots[robot].nlinks) {
+        PyErr_SetString(PyExc_ValueError, "add_piece: no such robot link");
+        return NULL;
+    }
+    Py_buffer v, s, j;
+    if (get_buffer(ov, &v, 8, "vertices") < 0) return NULL;
+    if (get_buffer(os, &s, 4, "adj_start") < 0) { PyBuffer_Release(&v); return NULL; }
+    if (get_buffer(oj, &j, 4, "adj") < 0) { PyBuffer_Release(&v); PyBuffer_Release(&s); return NULL; }
+    int m = (int)(v.len / 24);
+    PyObject *res = NULL;
+    const int *st = (const int *)s.buf;
+    if (m < 1 || v.len != 24 * m || s.len != 4 * (m + 1) || st[0] != 0 || st[m] * 4 != j.len) {
+        PyErr_SetString(PyExc_ValueError, "add_piece: inconsistent array sizes");
+        goto out;
+    }
+    for (int i = 0; i < (int)(j.len / 4); i++) {
+        int x = ((const int *)j.buf)[i];
+        if (x < 0 || x >= m) { PyErr_SetString(PyExc_ValueError, "add_piece: bad neighbour index"); goto out; }
+    }
+    Piece *ps = realloc(c->pieces, (c->npieces + 1) * sizeof(Piece));
+    if (!ps) { PyErr_NoMemory(); goto out; }
+    c->pieces = ps;
+    Piece *p = &ps[c->npieces];
+    memset(p, 0, sizeof *p);
+    p->robot = robot; p->link = link; p->nv = m;
+    p->v = copy_buffer(&v);
+    p->adj_start = copy_buffer(&s);
+    p->adj = j.len ? copy_buffer(&j) : NULL;
+    /* bounding sphere: centre of the vertices' box, radius to the farthest vertex */
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int i = 0; i < m; i++)
+        for (int k = 0; k < 3; k++) { lo[k] = fmin(lo[k], p->v[3*i + k]); hi[k] = fmax(hi[k], p->v[3*i + k]); }
+    for (int k = 0; k < 3; k++) p->c[k] = 0.5 * (lo[k] + hi[k]);
+    double r2 = 0;
+    for (int i = 0; i < m; i++) { double d[3]; sub3(p->v + 3*i, p->c, d); r2 = fmax(r2, dot3(d, d)); }
+    p->r = sqrt(r2) * (1 + 1e-12) + 1e-12;
+    res = PyLong_FromLong(c->npieces++);
+out:
+    PyBuffer_Release(&v); PyBuffer_Release(&s); PyBuffer_Release(&j);
+    return res;
+}
+
+/* set_pairs(int32[2 k]): the piece pairs to test (robot-robot and self pairs). */
+static PyObject *Checker_set_pairs(Checker *c, PyObject *arg) {
+    Py_buffer b;
+    if (get_buffer(arg, &b, 8, "pairs") < 0) return NULL;
+    int k = (int)(b.len / 8);
+    const int *x = (const int *)b.buf;
+    for (int i = 0; i < 2 * k; i++)
+        if (x[i] < 0 || x[i] >= c->npieces) {
+            PyBuffer_Release(&b);
+            PyErr_SetString(PyExc_ValueError, "set_pairs: no such piece");
+            return NULL;
+        }
+    free(c->pairs);
+    c->pairs = copy_buffer(&b);
+    c->npairs = k;
+    c->hit_kind = 0;
+    PyBuffer_Release(&b);
+    Py_RETURN_NONE;
+}
+
+/* set_triangles(float64[9 t]): the static obstacles' triangles, world frame. */
+static PyObject *Checker_set_triangles(Checker *c, PyObject *arg) {
+    Py_buffer b;
+    if (get_buffer(arg, &b, 72, "triangles") < 0) return NULL;
+    int t = (int)(b.len / 72);
+    free(c->tris); free(c->order); free(c->nodes); free(c->stack);
+    c->tris = copy_buffer(&b);
+    PyBuffer_Release(&b);
+    c->ntris = t;
+    c->order = malloc((t ? t : 1) * sizeof(int));
+    c->nodes = malloc((2 * t + 1) * sizeof(Node));
+    c->stack = malloc((2 * t + 2) * sizeof(int));
+    if (!c->tris || !c->order || !c->nodes || !c->stack) return PyErr_NoMemory();
+    for (int i = 0; i < t; i++) c->order[i] = i;
+    int next = 0;
+    if (t) build_node(c, 0, t, &next);
+    c->nnodes = next;
+    c->hit_kind = 0;
+    Py_RETURN_NONE;
+}
+
+/* set_layout(robot, se3, start): where the robot's numbers start in a Conf row, and whether its
+ * base pose is among them (else it stays at its home). */
+static PyObject *Checker_set_layout(Checker *c, PyObject *args) {
+    int r, se3, start;
+    if (!PyArg_ParseTuple(args, "iii", &r, &se3, &start)) return NULL;
+    if (r < 0 || r >= c->nrobots || start < 0) { PyErr_SetString(PyExc_ValueError, "set_layout: no such robot"); return NULL; }
+    c->robots[r].se3 = se3 != 0;
+    c->robots[r].start = start;
+    Py_RETURN_NONE;
+}
+
+static PyObject *Checker_link_frames(Checker *c, PyObject *args) {
+    PyObject *row; int r;
+    if (!PyArg_ParseTuple(args, "Oi", &row, &r)) return NULL;
+    if (r < 0 || r >= c->nrobots) { PyErr_SetString(PyExc_ValueError, "no such robot"); return NULL; }
+    if (place(c, row) < 0) return NULL;
+    Robot *rb = &c->robots[r];
+    PyObject *out = PyList_New(rb->nlinks);
+    for (int k = 0; k < rb->nlinks; k++) {
+        PyObject *m = PyList_New(12);
+        for (int i = 0; i < 9; i++) PyList_SET_ITEM(m, i, PyFloat_FromDouble(rb->world[k].R[i]));
+        for (int i = 0; i < 3; i++) PyList_SET_ITEM(m, 9 + i, PyFloat_FromDouble(rb->world[k].t[i]));
+        PyList_SET_ITEM(out, k, m);
+    }
+    return out;
+}
+
+static PyObject *Checker_stats(Checker *c, PyObject *Py_UNUSED(ignored)) {
+    return Py_BuildValue("{s:L,s:L,s:L,s:i,s:i,s:i}", "calls", c->n_calls, "gjk", c->n_gjk,
+                         "undecided", c->n_undecided, "pieces", c->npieces, "pairs", c->npairs,
+                         "triangles", c->ntris);
+}
+
+static int Checker_init(Checker *c, PyObject *args, PyObject *kw) {
+    static char *names[] = {"touch", "eps", NULL};
+    double touch = 0, eps = 1e-5;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|dd", names, &touch, &eps)) return -1;
+    if (!(eps > 0) || !isfinite(touch)) { PyErr_SetString(PyExc_ValueError, "eps must be > 0, touch finite"); return -1; }
+    c->touch = touch; c->eps = eps;
+    return 0;
+}
+
+static void Checker_dealloc(Checker *c) {
+    for (int r = 0; r < c->nrobots; r++) {
+        Robot *rb = &c->robots[r];
+        free(rb->parent); free(rb->kind); free(rb->origin); free(rb->axis); free(rb->world);
+    }
+    free(c->robots);
+    for (int i = 0; i < c->npieces; i++) { free(c->pieces[i].v); free(c->pieces[i].adj_start); free(c->pieces[i].adj); }
+    free(c->pieces);
+    free(c->pairs); free(c->tris); free(c->order); free(c->nodes); free(c->stack);
+    Py_TYPE(c)->tp_free((PyObject *)c);
+}
+
+static PyMethodDef Checker_methods[] = {
+    {"add_robot", (PyCFunction)Checker_add_robot, METH_VARARGS, "Add a robot's kinematic tree; its index."},
+    {"add_piece", (PyCFunction)Checker_add_piece, METH_VARARGS, "Add a convex piece of a robot link; its index."},
+    {"set_pairs", (PyCFunction)Checker_set_pairs, METH_O, "Set the piece pairs to test."},
+    {"set_triangles", (PyCFunction)Checker_set_triangles, METH_O, "Set the obstacles' triangles (world frame)."},
+    {"set_layout", (PyCFunction)Checker_set_layout, METH_VARARGS, "Set where a robot's numbers sit in a Conf row."},
+    {"verdict", (PyCFunction)Checker_verdict, METH_O, "1 free, 0 colliding, -1 undecided for a Conf row."},
+    {"verdicts", (PyCFunction)Checker_verdicts, METH_VARARGS, "Codes 0 colliding, 1 free, 2 undecided of rows."},
+    {"link_frames", (PyCFunction)Checker_link_frames, METH_VARARGS, "A robot's link frames at a Conf row."},
+    {"stats", (PyCFunction)Checker_stats, METH_NOARGS, "Counters of the calls so far."},
+    {NULL, NULL, 0, NULL}
+};
+
+static PyTypeObject CheckerType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "kauthpy.collision._fastcheck.Checker",
+    .tp_basicsize = sizeof(Checker),
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_doc = "Collision verdicts of convex robot pieces against triangles and each other.",
+    .tp_new = PyType_GenericNew,
+    .tp_init = (initproc)Checker_init,
+    .tp_dealloc = (destructor)Checker_dealloc,
+    .tp_methods = Checker_methods,
+};
+
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT, "_fastcheck", "Compiled collision verdicts for the planners' hot path.", -1, NULL
+};
+
+PyMODINIT_FUNC PyInit__fastcheck(void) {
+    if (PyType_Ready(&CheckerType) < 0) return NULL;
+    PyObject *m = PyModule_Create(&module);
+    if (!m) return NULL;
+    Py_INCREF(&CheckerType);
+    if (PyModule_AddObject(m, "Checker", (PyObject *)&CheckerType) < 0) {
+        Py_DECREF(&CheckerType); Py_DECREF(m); return NULL;
+    }
+    return m;
+}
