@@ -25,10 +25,12 @@ typedef struct {
     double *v;            /* nv x 3, link frame */
     int *adj_start;       /* nv + 1 */
     int *adj;             /* neighbour vertex indices (hull edges) */
-    double c[3], r;       /* bounding sphere, link frame */
+    double c[3], r;       /* bounding sphere, link frame (centred on the vertices' box) */
+    double h[3];          /* half extents of the vertices' box, link frame */
     int last;             /* warm start of the support search */
     /* per verdict: */
     double wc[3];         /* sphere centre, world frame */
+    double wh[3];         /* half extents of the world box around the link-frame box */
     const Tf *tf;         /* its link's world transform */
 } Piece;
 
@@ -53,6 +55,9 @@ typedef struct {
     int npairs; int *pairs;          /* 2 x npairs piece indices */
     int ntris; double *tris;         /* ntris x 9, world frame */
     int *order;                      /* BVH leaf order of the triangles */
+    double *tbox;                    /* per leaf position: the triangle's box (lo[3], hi[3]) */
+    double *normals;                 /* per triangle: its unit normal (0 if degenerate) */
+    double *axes;                    /* per pair: the direction that last separated it (or 0) */
     int nnodes; Node *nodes;
     int *stack;
     /* the last pair that collided, tried first: kind 1 piece-triangle, 2 piece pair */
@@ -256,10 +261,21 @@ static int closest_tetra(double W[4][3], double *v, double *depth) {
     return bn;
 }
 
-/* 1: farther apart than hi; 0: closer than lo (or overlapping by more than -lo); -1: undecided. */
-static int gjk(const Shape *A, const Shape *B, double lo, double hi, const double *guess) {
+/* Does direction n separate A from B by more than hi (A on its + side)? */
+static int separated(const Shape *A, const Shape *B, const double *n, double hi) {
+    double a[3], b[3], nn[3] = {-n[0], -n[1], -n[2]};
+    support(A, nn, a); support(B, n, b);
+    double gap = dot3(n, a) - dot3(n, b);
+    return gap > 0 && gap * gap > hi * hi * dot3(n, n) && hi >= 0;
+}
+
+/* 1: farther apart than hi; 0: closer than lo (or overlapping by more than -lo); -1: undecided.
+ * axis (3 numbers, or NULL) receives a direction that separates them by more than hi on 1, else 0. */
+static int gjk(const Shape *A, const Shape *B, double lo, double hi, const double *guess, double *axis) {
     double W[4][3], v[3], a[3], b[3], d[3];
     double lb = 0.0;                   /* best lower bound on the distance */
+    double best[3] = {0, 0, 0};        /* the direction of that bound */
+    if (axis) axis[0] = axis[1] = axis[2] = 0;
     int n = 0;
     d[0] = guess[0]; d[1] = guess[1]; d[2] = guess[2];
     if (dot3(d, d) == 0) d[0] = 1;
@@ -278,9 +294,12 @@ static int gjk(const Shape *A, const Shape *B, double lo, double hi, const doubl
         double w[3]; sub3(a, b, w);
         double vw = dot3(v, w);
         if (vw > 0) {
-            if (vw * vw > vv * hi2 && hi >= 0) return 1;      /* a separating plane farther than hi */
+            if (vw * vw > vv * hi2 && hi >= 0) {              /* a separating plane farther than hi */
+                if (axis) copy3(v, axis);
+                return 1;
+            }
             double l = vw / sqrt(vv);
-            if (l > lb) lb = l;
+            if (l > lb) { lb = l; copy3(v, best); }
         }
         if (vv - vw <= 1e-12 * vv) break;                     /* converged: distance ~ |v| */
         for (int k = 0; k < n; k++)
@@ -302,7 +321,10 @@ static int gjk(const Shape *A, const Shape *B, double lo, double hi, const doubl
 done:
     {
         double dist = sqrt(dot3(v, v));
-        if (lb > hi) return 1;
+        if (lb > hi) {
+            if (axis) copy3(best, axis);
+            return 1;
+        }
         if (dist <= lo) return 0;
         return -1;
     }
@@ -310,11 +332,23 @@ done:
 
 /* ------------------------------------------------------------------ bounding volumes */
 
+static inline double min3(double a, double b, double c) { double m = a < b ? a : b; return m < c ? m : c; }
+static inline double max3(double a, double b, double c) { double m = a > b ? a : b; return m > c ? m : c; }
+
 static void tri_box(const double *t, double *lo, double *hi) {
     for (int i = 0; i < 3; i++) {
-        lo[i] = fmin(t[i], fmin(t[3 + i], t[6 + i]));
-        hi[i] = fmax(t[i], fmax(t[3 + i], t[6 + i]));
+        lo[i] = min3(t[i], t[3 + i], t[6 + i]);
+        hi[i] = max3(t[i], t[3 + i], t[6 + i]);
     }
+}
+
+/* Does piece p's world box, grown by m, meet the box (lo, hi)? */
+static inline int piece_box(const Piece *p, double m, const double *lo, const double *hi) {
+    for (int i = 0; i < 3; i++) {
+        double e = p->wh[i] + m;
+        if (p->wc[i] + e < lo[i] || p->wc[i] - e > hi[i]) return 0;
+    }
+    return 1;
 }
 
 static int build_node(Checker *c, int first, int count, int *next) {
@@ -362,11 +396,17 @@ static inline int sphere_box(const double *c, double r, const double *lo, const 
 
 static int piece_triangle(Checker *c, Piece *p, int t, double lo, double hi) {
     Shape A = {p, NULL}, B = {NULL, c->tris + 9 * t};
-    const double *tri = B.tri;
+    const double *tri = B.tri, *tn = c->normals + 3 * t;
+    /* the triangle's own plane first: it separates a piece lying on one side of it */
+    double side[3], off[3];
+    sub3(p->wc, tri, off);
+    double s = dot3(tn, off) < 0 ? -1.0 : 1.0;
+    side[0] = s * tn[0]; side[1] = s * tn[1]; side[2] = s * tn[2];
+    if (dot3(side, side) > 0 && separated(&A, &B, side, hi)) return 1;
     double g[3] = {(tri[0] + tri[3] + tri[6]) / 3 - p->wc[0], (tri[1] + tri[4] + tri[7]) / 3 - p->wc[1],
                    (tri[2] + tri[5] + tri[8]) / 3 - p->wc[2]};
     c->n_gjk++;
-    return gjk(&A, &B, lo, hi, g);
+    return gjk(&A, &B, lo, hi, g, NULL);
 }
 
 static int piece_pair(Checker *c, int k, double lo, double hi) {
@@ -375,8 +415,11 @@ static int piece_pair(Checker *c, int k, double lo, double hi) {
     double reach = p->r + q->r + hi;
     if (dot3(g, g) > reach * reach) return 1;
     Shape A = {p, NULL}, B = {q, NULL};
+    /* the direction that separated them at the last row first: neighbouring rows share it */
+    double *axis = c->axes + 3 * k;
+    if (dot3(axis, axis) > 0 && separated(&A, &B, axis, hi)) return 1;
     c->n_gjk++;
-    return gjk(&A, &B, lo, hi, g);
+    return gjk(&A, &B, lo, hi, g, axis);
 }
 
 /* The triangles near piece p: 1, 0 or -1 as for the whole verdict. */
@@ -388,13 +431,12 @@ static int piece_obstacles(Checker *c, int pi, double lo, double hi) {
     c->stack[top++] = 0;
     while (top) {
         Node *nd = &c->nodes[c->stack[--top]];
-        if (!sphere_box(p->wc, reach, nd->lo, nd->hi)) continue;
+        if (!piece_box(p, hi, nd->lo, nd->hi) || !sphere_box(p->wc, reach, nd->lo, nd->hi)) continue;
         if (nd->left < 0) {
             for (int k = nd->first; k < nd->first + nd->count; k++) {
+                const double *box = c->tbox + 6 * k;
+                if (!piece_box(p, hi, box, box + 3) || !sphere_box(p->wc, reach, box, box + 3)) continue;
                 int t = c->order[k];
-                double blo[3], bhi[3];
-                tri_box(c->tris + 9 * t, blo, bhi);
-                if (!sphere_box(p->wc, reach, blo, bhi)) continue;
                 int r = piece_triangle(c, p, t, lo, hi);
                 if (r == 0) { c->hit_kind = 1; c->hit_a = pi; c->hit_b = t; return 0; }
                 if (r < 0) out = -1;
@@ -437,6 +479,9 @@ static int place_values(Checker *c, const double *vals, Py_ssize_t n) {
         Piece *p = &c->pieces[i];
         p->tf = &c->robots[p->robot].world[p->link];
         tf_point(p->tf, p->c, p->wc);
+        const double *R = p->tf->R;
+        for (int k = 0; k < 3; k++)
+            p->wh[k] = fabs(R[3*k]) * p->h[0] + fabs(R[3*k + 1]) * p->h[1] + fabs(R[3*k + 2]) * p->h[2];
     }
     return 0;
 }
@@ -626,7 +671,10 @@ static PyObject *Checker_add_piece(Checker *c, PyObject *args) {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int i = 0; i < m; i++)
         for (int k = 0; k < 3; k++) { lo[k] = fmin(lo[k], p->v[3*i + k]); hi[k] = fmax(hi[k], p->v[3*i + k]); }
-    for (int k = 0; k < 3; k++) p->c[k] = 0.5 * (lo[k] + hi[k]);
+    for (int k = 0; k < 3; k++) {
+        p->c[k] = 0.5 * (lo[k] + hi[k]);
+        p->h[k] = 0.5 * (hi[k] - lo[k]) * (1 + 1e-12) + 1e-12;
+    }
     double r2 = 0;
     for (int i = 0; i < m; i++) { double d[3]; sub3(p->v + 3*i, p->c, d); r2 = fmax(r2, dot3(d, d)); }
     p->r = sqrt(r2) * (1 + 1e-12) + 1e-12;
@@ -648,11 +696,14 @@ static PyObject *Checker_set_pairs(Checker *c, PyObject *arg) {
             PyErr_SetString(PyExc_ValueError, "set_pairs: no such piece");
             return NULL;
         }
-    free(c->pairs);
+    free(c->pairs); free(c->axes);
     c->pairs = copy_buffer(&b);
+    c->axes = calloc(3 * (size_t)k + 1, sizeof(double));
+    c->npairs = 0;
+    PyBuffer_Release(&b);
+    if (!c->pairs || !c->axes) return PyErr_NoMemory();
     c->npairs = k;
     c->hit_kind = 0;
-    PyBuffer_Release(&b);
     Py_RETURN_NONE;
 }
 
@@ -661,17 +712,31 @@ static PyObject *Checker_set_triangles(Checker *c, PyObject *arg) {
     Py_buffer b;
     if (get_buffer(arg, &b, 72, "triangles") < 0) return NULL;
     int t = (int)(b.len / 72);
-    free(c->tris); free(c->order); free(c->nodes); free(c->stack);
+    free(c->tris); free(c->order); free(c->nodes); free(c->stack); free(c->tbox); free(c->normals);
     c->tris = copy_buffer(&b);
     PyBuffer_Release(&b);
-    c->ntris = t;
+    c->ntris = c->nnodes = 0;
     c->order = malloc((t ? t : 1) * sizeof(int));
     c->nodes = malloc((2 * t + 1) * sizeof(Node));
     c->stack = malloc((2 * t + 2) * sizeof(int));
-    if (!c->tris || !c->order || !c->nodes || !c->stack) return PyErr_NoMemory();
-    for (int i = 0; i < t; i++) c->order[i] = i;
+    c->tbox = malloc((6 * t + 1) * sizeof(double));
+    c->normals = malloc((3 * t + 1) * sizeof(double));
+    if (!c->tris || !c->order || !c->nodes || !c->stack || !c->tbox || !c->normals) return PyErr_NoMemory();
+    for (int i = 0; i < t; i++) {
+        const double *x = c->tris + 9 * i;
+        for (int k = 0; k < 9; k++)
+            if (!isfinite(x[k])) { PyErr_SetString(PyExc_ValueError, "set_triangles: a coordinate is not finite"); return NULL; }
+        c->order[i] = i;
+        double e1[3], e2[3], *n = c->normals + 3 * i;
+        sub3(x + 3, x, e1); sub3(x + 6, x, e2); cross3(e1, e2, n);
+        double len = sqrt(dot3(n, n));
+        if (len > 1e-300) { n[0] /= len; n[1] /= len; n[2] /= len; }
+        else n[0] = n[1] = n[2] = 0;
+    }
     int next = 0;
     if (t) build_node(c, 0, t, &next);
+    for (int k = 0; k < t; k++) tri_box(c->tris + 9 * c->order[k], c->tbox + 6 * k, c->tbox + 6 * k + 3);
+    c->ntris = t;
     c->nnodes = next;
     c->hit_kind = 0;
     Py_RETURN_NONE;
@@ -727,7 +792,8 @@ static void Checker_dealloc(Checker *c) {
     free(c->robots);
     for (int i = 0; i < c->npieces; i++) { free(c->pieces[i].v); free(c->pieces[i].adj_start); free(c->pieces[i].adj); }
     free(c->pieces);
-    free(c->pairs); free(c->tris); free(c->order); free(c->nodes); free(c->stack);
+    free(c->pairs); free(c->axes); free(c->tris); free(c->order); free(c->nodes); free(c->stack);
+    free(c->tbox); free(c->normals);
     Py_TYPE(c)->tp_free((PyObject *)c);
 }
 
