@@ -747,15 +747,16 @@ class PybulletWorld:
             self.undecided += 1
         return self._decide(values)
 
-    def _fast_codes(self, rows: list, first_only: bool) -> bytes | None:
-        """The compiled checker's codes of Conf rows (see CompiledChecker.verdicts), or None without it."""
+    def _fast_codes(self, rows: np.ndarray, first_only: bool) -> bytes | None:
+        """The compiled checker's codes of checked Conf rows (see CompiledChecker.verdicts), or None
+        without it."""
         if self._fast is None:
             return None
         if not self._fresh:
             self._refresh()
-        codes = self._fast.verdicts(np.asarray(rows, dtype=float), first_only)
+        codes = self._fast.verdicts(rows, first_only)
         if codes:
-            self._now, self._stale = rows[len(codes) - 1], True
+            self._now, self._stale = rows[len(codes) - 1].tolist(), True
         return codes
 
     def _decide(self, values: list) -> bool:
@@ -909,40 +910,43 @@ class PybulletWorld:
         hot.insert(0, key)
         del hot[self.hot_pairs:]
 
-    def _batch_rows(self, rows) -> list[list[float]]:
+    def _batch_rows(self, rows) -> np.ndarray:
+        """Checked (m, d) float array of Conf rows (a clear ControlError otherwise)."""
         if self.problem.robot_controls is not self._controls:
             self._layout()
-        arr = np.asarray(rows, dtype=float)
+        arr = np.ascontiguousarray(rows, dtype=float)
         if arr.ndim != 2 or arr.shape[1] != self._row_size:
             raise ControlError(f"expected an (m, {self._row_size}) array of Conf rows, found shape {arr.shape}")
         if not np.isfinite(arr).all():
             bad = arr[~np.isfinite(arr).all(axis=1)][0]
             self._values(bad)                      # raises the ControlError of is_valid
-        return arr.tolist()
+        return arr
 
     def is_valid_batch(self, rows) -> np.ndarray:
         """(m,) bool verdicts of an (m, d) array of Conf rows, each exactly `is_valid`'s.
 
-        The rows are decided `batch_slots` at a time by one detection pass over copies of the robots
-        in a second pybullet client (see `_BatchWorld`); with an attached obstacle, or batch_slots <= 1,
-        row by row with `is_valid`.
+        The compiled checker decides them in one call, pybullet the rows it leaves undecided; without
+        it, `batch_slots` at a time by one detection pass over copies of the robots in a second
+        pybullet client (see `_BatchWorld`), or row by row with `is_valid` (an attached obstacle,
+        batch_slots <= 1).
         """
-        values = self._batch_rows(rows)
-        out = np.ones(len(values), dtype=bool)
+        arr = self._batch_rows(rows)
+        out = np.ones(len(arr), dtype=bool)
         if self._always:
-            self.checks += len(values)
+            self.checks += len(arr)
             out[:] = False
             return out
-        codes = self._fast_codes(values, first_only=False)
+        codes = self._fast_codes(arr, first_only=False)
         if codes is not None:
-            self.checks += len(values)
-            for i, code in enumerate(codes):
-                if code == 2:
-                    self.undecided += 1
-                    out[i] = self._decide(values[i])
-                else:
-                    out[i] = code == 1
+            self.checks += len(arr)
+            out[:] = np.frombuffer(codes, dtype=np.uint8) == 1
+            if 2 in codes:
+                for i, code in enumerate(codes):
+                    if code == 2:
+                        self.undecided += 1
+                        out[i] = self._decide(arr[i].tolist())
             return out
+        values = arr.tolist()
         batch = self._batch_world()
         if batch is None:
             for i, v in enumerate(values):
@@ -958,26 +962,32 @@ class PybulletWorld:
     def first_invalid(self, rows) -> int:
         """Index of the first row (in the given order) that `is_valid` rejects, or -1 if none.
 
-        The motion checker's call: rows are decided in passes of `batch_slots` states and the work
-        stops after the pass that holds the first invalid row.  Rows after it are not decided.
+        The motion checker's call: the compiled checker stops at the first colliding row (pybullet
+        deciding the rows before it that it leaves undecided); without it, rows are decided in
+        passes of `batch_slots` states and the work stops after the pass that holds the first
+        invalid row.  Rows after it are not decided.
         """
-        values = self._batch_rows(rows)
-        if not values:
+        arr = self._batch_rows(rows)
+        if not len(arr):
             return -1
         if self._always:
             self.checks += 1
             return 0
-        codes = self._fast_codes(values, first_only=True)
+        codes = self._fast_codes(arr, first_only=True)
         if codes is not None:
+            if 2 not in codes:
+                self.checks += len(codes)
+                return codes.find(0)
             for i, code in enumerate(codes):
                 if code == 2:
                     self.undecided += 1
-                    code = self._decide(values[i])
+                    code = self._decide(arr[i].tolist())
                 if not code:
                     self.checks += i + 1
                     return i
             self.checks += len(codes)
             return -1
+        values = arr.tolist()
         batch = self._batch_world()
         if batch is None:
             for i, v in enumerate(values):
