@@ -11,6 +11,7 @@ import ctypes
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from ompl import base as ob
@@ -357,6 +358,7 @@ class Layout:
         return True
 
 
+@lru_cache(maxsize=4096)
 def bisection_order(nd: int) -> tuple[int, ...]:
     """Intermediate indices 1..nd-1 in the order OMPL's DiscreteMotionValidator checks them."""
     order = []
@@ -373,6 +375,12 @@ def bisection_order(nd: int) -> tuple[int, ...]:
             if hi > mid:
                 queue.append((mid + 1, hi))
     return tuple(order)
+
+
+@lru_cache(maxsize=4096)
+def _fractions(nd: int) -> list[float]:
+    """bisection_order(nd) as fractions of the edge (shared by every checker; never mutated)."""
+    return [k / nd for k in bisection_order(nd)]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -686,7 +694,7 @@ class MotionChecker:
         """The fractions of an edge's interior states of nd segments, in OMPL's bisection order."""
         ts = self._orders.get(nd)
         if ts is None:
-            ts = self._orders[nd] = [k / nd for k in bisection_order(nd)]
+            ts = self._orders[nd] = _fractions(nd)
         return ts
 
     def interior_valid(self, al: list, bl: list, nd: int) -> bool:
