@@ -5,8 +5,10 @@
 On UR5/ur5_table.xml (Kautham's corpus, ../shared): N random control vectors mapped through the
 problem's control set, the same rows for every variant, and N states along 50-state straight
 segments between random control vectors (what a planner's motion check asks). Variants:
-  * kauthpy: PybulletWorld.is_valid (the planners' hot path);
-  * kauthpy without the recently-colliding-pairs shortcut (hot_pairs = 0);
+  * kauthpy: PybulletWorld.is_valid (the planners' hot path: the compiled checker, pybullet for the
+    rows it leaves undecided);
+  * kauthpy, pybullet only: PybulletWorld(compiled=False).is_valid, and the same without the
+    recently-colliding-pairs shortcut (hot_pairs = 0);
   * naive: in the same pybullet world, resetJointState per joint, then getClosestPoints per
     robot link and obstacle body and per checked self pair, stopping at the first hit;
   * on the other problems, for a robot that only translates (the s-passage cube): its C-obstacle
@@ -45,7 +47,8 @@ MODELS = SHARED / "kautham-demos" / "demos" / "models"
 DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Collision checking"
 MAIN = "UR5/ur5_table.xml"
-TABLE = "C-obstacle table"   # the checker variant of a robot that only translates (collision/cspace.py)
+TABLE = "C-obstacle table"
+PYBULLET = "kauthpy, pybullet only"   # PybulletWorld(compiled=False): without the compiled checker   # the checker variant of a robot that only translates (collision/cspace.py)
 OTHERS = ("Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml",
           "coupledminicubes/OMPL_RRTStar_4minicubes-TwoObstacle.xml",
           "Tiago_warehouse/tiago_warehouse_counterABC_full.xml",
@@ -198,7 +201,7 @@ class _Recorder:
 def python_cost(problem, rows: np.ndarray, cache: Path) -> float:
     """µs of Python per is_valid: the same checks replayed with every pybullet call answered from a record."""
     values = rows.tolist()
-    with PybulletWorld(problem, cache_dir=cache) as world:
+    with PybulletWorld(problem, cache_dir=cache, compiled=False) as world:
         real = world._p
         rec = world._p = _Recorder(real)
         state = (list(world._hot), world._hot_rate, world._seen)
@@ -224,10 +227,12 @@ def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) ->
     loads = workloads(problem, n)
     out = {"problem": problem_name, "free": {}, "rates": {}}
     with PybulletWorld(problem, cache_dir=cache) as world:
-        cold = PybulletWorld(problem, cache_dir=cache)
+        alone = PybulletWorld(problem, cache_dir=cache, compiled=False)
+        cold = PybulletWorld(problem, cache_dir=cache, compiled=False)
         cold.hot_pairs = 0
-        checkers = {"kauthpy": world.is_valid, "kauthpy, hot_pairs=0": cold.is_valid}
+        checkers = {"kauthpy": world.is_valid, PYBULLET: alone.is_valid}
         if naive:
+            checkers[f"{PYBULLET}, hot_pairs=0"] = cold.is_valid
             checkers["naive per-joint loop"] = NaiveChecker(cold).is_valid
         table = table_checker(problem, world)
         if table is not None:
@@ -243,8 +248,11 @@ def measure(problem_name: str, n: int, repeat: int, naive: bool, cache: Path) ->
                 if not np.array_equal(verdicts[(name, load)], verdicts[("kauthpy", load)]):
                     d = int((verdicts[(name, load)] != verdicts[("kauthpy", load)]).sum())
                     out.setdefault("mismatch", []).append(f"{name} / {load}: {d} verdicts differ")
-        out["profile"] = profile(world, loads["random"])
+        out["compiled"] = world._fast is not None
+        out["undecided"] = world.undecided / max(1, world.checks)
+        out["profile"] = profile(alone, loads["random"])
         cold.close()
+        alone.close()
     out["python_us"] = python_cost(problem, loads["random"], cache)
     return out
 
@@ -265,37 +273,44 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
     for name in names:
         lines.append(f"| {name} | {main['rates'][(name, 'random')]:,.0f} | {main['rates'][(name, 'edges')]:,.0f} |")
     lines += ["", f"Collision-free share: random {main['free']['random']:.0%}, edges {main['free']['edges']:.0%}.",
-              "", "Where the hot path's time goes (cProfile, random states, own time):", "",
-              "| function | share |", "|---|---|"]
+              "", "`kauthpy` is the planners' check: the compiled checker (kauthpy/collision/_fastcheck.c: "
+              "forward kinematics, bounding spheres, an AABB tree of the obstacle triangles and GJK on the "
+              "exact convex pieces, one C call a row) decides every row but those within its band of "
+              f"touching, which go to the pybullet world ({main['undecided']:.2%} of the rows here); "
+              f"`{PYBULLET}` is that world alone (`PybulletWorld(compiled=False)`), the checker of "
+              "kauthpy before it. Where the pybullet world's time goes (cProfile, random states, own time):",
+              "", "| function | share |", "|---|---|"]
     lines += [f"| {k} | {v:.0%} |" for k, v in main["profile"][:6]]
     lines += ["", f"cProfile inflates the Python share: replayed with every pybullet call answered from a "
               f"record, the Python of a check (Conf row to joint values, the reset call's arguments, reading "
               f"the contact list) costs {main['python_us']:.1f} µs of the "
-              f"{1e6 / main['rates'][('kauthpy', 'random')]:.0f} µs a random check takes; the rest is pybullet. "
-              "A deep penetration is what costs: Bullet runs EPA for every penetrating convex–triangle and "
-              "convex–convex pair, in `performCollisionDetection` as in the fresh `getClosestPoints` that "
+              f"{1e6 / main['rates'][(PYBULLET, 'random')]:.0f} µs a random check takes there; the rest is "
+              "pybullet. A deep penetration is what costs: Bullet runs EPA for every penetrating convex–triangle "
+              "and convex–convex pair, in `performCollisionDetection` as in the fresh `getClosestPoints` that "
               "re-tests the last colliding link pairs first (`hot_pairs`, 2 by default, queried first only "
-              "while their recent hit rate times a detection pass's cost beats their misses' cost). A "
-              "collision-free state is one `resetJointStatesMultiDof` (~7 µs), one detection pass (~15 µs) "
-              "and an empty contact list. Bullet's persistent contact manifolds keep points from earlier "
+              "while their recent hit rate times a detection pass's cost beats their misses' cost). "
+              "Bullet's persistent contact manifolds keep points from earlier "
               "states (a point that moved along its normal is never dropped), so a reported point decides "
               "alone only when it is deep and new, i.e. its position on the static obstacle was not reported "
-              "by the previous pass; the others get a fresh query (tests/test_collision_stale.py)."]
+              "by the previous pass; the others get a fresh query (tests/test_collision_stale.py). The "
+              "compiled checker needs none of that: it answers yes or no, stops at the first colliding pair "
+              "(the last one first) and at the first separating plane of a pair (GJK), and has no contact "
+              "cache to go stale."]
     if others:
-        lines += ["", "Other corpus problems (kauthpy; random / edges; share collision-free):", "",
-                  "| problem | random [checks/s] | edges [checks/s] | free (random) |", "|---|---|---|---|"]
+        lines += ["", "Other corpus problems (random / edges; share collision-free):", "",
+                  "| problem | checker | random [checks/s] | edges [checks/s] | free (random) |",
+                  "|---|---|---|---|---|"]
         for o in others:
-            lines.append(f"| `{o['problem']}` | {o['rates'][('kauthpy', 'random')]:,.0f} | "
-                         f"{o['rates'][('kauthpy', 'edges')]:,.0f} | {o['free']['random']:.0%} |")
-            if (TABLE, "random") in o["rates"]:
-                lines.append(f"| `{o['problem']}`, {TABLE} | {o['rates'][(TABLE, 'random')]:,.0f} | "
-                             f"{o['rates'][(TABLE, 'edges')]:,.0f} | {o['free']['random']:.0%} |")
+            for name in ("kauthpy", PYBULLET, TABLE):
+                if (name, "random") in o["rates"]:
+                    lines.append(f"| `{o['problem']}` | {name} | {o['rates'][(name, 'random')]:,.0f} | "
+                                 f"{o['rates'][(name, 'edges')]:,.0f} | {o['free']['random']:.0%} |")
         wrong = [m for o in others for m in o.get("mismatch", [])]
         lines += ["", "Verdicts differ: " + "; ".join(wrong) + "." if wrong else
                   "Every variant gave the same verdicts as `kauthpy` on every problem. The C-obstacle "
                   "table is what the planners ask first for a robot that only translates (README, "
-                  "Collision verdicts); it leaves a state to pybullet within 1e-5 of a C-obstacle's "
-                  "boundary."]
+                  "Collision verdicts), in front of `kauthpy`'s check; it leaves a state to that check "
+                  "within 1e-5 of a C-obstacle's boundary."]
     lines.append("")
     return "\n".join(lines) + "\n"
 

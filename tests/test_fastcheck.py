@@ -9,6 +9,7 @@ hardest there are; benchmarks/fastcheck_agreement.py runs the same comparison ov
 from __future__ import annotations
 
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +23,9 @@ SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
 MODELS = SHARED / "kautham-demos" / "demos" / "models"
 DATA = Path(__file__).resolve().parent / "data" / "collision"
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from fastcheck_agreement import boundary_rows  # noqa: E402  (the benchmark's bisection, shared)
 
 needs_corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 needs_compiled = pytest.mark.skipif(not fastcheck.available(), reason="built without a C compiler")
@@ -46,19 +50,7 @@ def _rows(problem, world, n: int, seed: int = 0) -> list[list[float]]:
     """n random Conf rows and the rows on both sides of world's boundary along n // 4 segments."""
     rng = np.random.default_rng(seed)
     k = len(problem.robot_controls.names)
-    out = [problem.conf(rng.random(k)) for _ in range(n)]
-    for _ in range(n // 4):
-        a, b = rng.random(k), rng.random(k)
-        va = world.is_valid(problem.conf(a))
-        if va == world.is_valid(problem.conf(b)):
-            continue
-        for _ in range(30):
-            m = (a + b) / 2
-            if world.is_valid(problem.conf(m)) == va:
-                a = m
-            else:
-                b = m
-        out += [problem.conf(a), problem.conf(b)]
+    out = [problem.conf(rng.random(k)) for _ in range(n)] + boundary_rows(problem, world, rng, n // 4)
     return [list(map(float, r)) for r in out]
 
 
