@@ -5,4 +5,6 @@ kauthpy installs and runs on pybullet alone (slower; `kauthpy.collision.fastchec
 """
 from setuptools import Extension, setup
 
-setup(ext_modules=[Extension("kauthpy.collision._fastcheck", ["kauthpy/collision/_fastcheck.c"], optional=True)])
+# -ffp-contract=off: an edge's rows a + (b - a) t must be numpy's bit for bit (no fused multiply-add)
+setup(ext_modules=[Extension("kauthpy.collision._fastcheck", ["kauthpy/collision/_fastcheck.c"],
+                             extra_compile_args=["-ffp-contract=off"], optional=True)])

@@ -78,6 +78,7 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
                          controls_to_conf=rc.conf, is_valid=world.is_valid, init=init, goal=goal,
                          is_valid_batch=world.is_valid_batch, controls_within_bounds=rc.within_bounds,
                          first_invalid=getattr(world, "first_invalid", None),
+                         first_invalid_between=getattr(world, "first_invalid_between", None),
                          controls_to_conf_batch=rc.conf_batch, controls_within_bounds_batch=rc.within_bounds_batch,
                          slice_table=getattr(world, "slice_table", None))
     prepare_tables(mp)         # likewise the C-obstacle table of a robot that only translates

@@ -164,3 +164,37 @@ def test_without_the_extension_the_world_runs_on_pybullet(cache):
     with PybulletWorld(problem, cache_dir=cache, compiled=False) as world:
         assert world._fast is None
         assert world.is_valid(problem.conf(problem.init)) in (True, False)
+
+
+@needs_compiled
+@needs_corpus
+def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(cache):
+    """first_invalid_between (the compiled edge: rows, bounds and verdicts in C) answers what the
+    motion checker's own rows (numpy interpolation, bounds, first_invalid) answer, edge by edge."""
+    from kauthpy.motion.space import CheckCounter, Layout, MotionChecker, OmplSpace, edge_resolution
+    from kauthpy.planning import motion_problem
+    problem = load_problem(DEMOS / "UR5/ur5_table.xml", models=(MODELS,))
+    with PybulletWorld(problem, cache_dir=cache) as world:
+        mp = motion_problem(problem, world)
+        layout = Layout(mp.robots)
+        lengths = OmplSpace(layout).apply_resolution(edge_resolution(layout, mode="default", range_value=0.02))
+        fast = MotionChecker(layout, mp, lengths, CheckCounter())
+        assert fast.between is not None
+        plain = MotionChecker(layout, mp, lengths, CheckCounter())
+        plain.between = None
+        rng = np.random.default_rng(7)
+        k = problem.robot_controls.size
+        outcomes = set()
+        for i in range(300):
+            a = problem.conf(rng.random(k))
+            b = a + rng.normal(size=a.size) * (0.05 if i % 3 else 2.0)      # some leave the bounds
+            al, bl = a.tolist(), b.tolist()
+            nd = fast.segment_count(a, b)
+            before = (fast.counter.calls, plain.counter.calls)
+            got = fast.interior_valid(al, bl, nd)
+            assert got == plain.interior_valid(al, bl, nd), i
+            assert fast.counter.calls - before[0] == plain.counter.calls - before[1], i
+            outcomes.add(got)
+        assert outcomes == {True, False}
+        with pytest.raises(ValueError):
+            world._fast.between(al, bl[:-1], np.array([0.5]), *fast._bounds)

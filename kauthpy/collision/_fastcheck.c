@@ -14,8 +14,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <float.h>
 
 #define MAX_ITER 96
+#define HILL_MIN 48    /* pieces of more vertices find their support by hill climbing on the hull graph */
 
 typedef struct { double R[9]; double t[3]; } Tf;
 
@@ -142,7 +144,7 @@ static void support(const Shape *s, const double *d, double *out) {
     const double *v = p->v;
     int best = p->last;
     double bv = dot3(dl, v + 3*best);
-    if (p->nv <= 48 || !p->adj) {
+    if (p->nv <= HILL_MIN || !p->adj) {
         for (int i = 0; i < p->nv; i++) {
             double x = dot3(dl, v + 3*i);
             if (x > bv) { bv = x; best = i; }
@@ -568,6 +570,79 @@ static PyObject *Checker_verdicts(Checker *c, PyObject *args) {
     return res;
 }
 
+/* A row given as a sequence of d numbers into out[d]; -1 with an exception otherwise. */
+static int read_row(PyObject *row, double *out, Py_ssize_t d, const char *what) {
+    PyObject *seq = PySequence_Fast(row, "a Conf row must be a sequence of numbers");
+    if (!seq) return -1;
+    if (PySequence_Fast_GET_SIZE(seq) != d) {
+        Py_DECREF(seq);
+        PyErr_Format(PyExc_ValueError, "between: %s has %zd numbers, the bounds %zd", what,
+                     PySequence_Fast_GET_SIZE(seq), d);
+        return -1;
+    }
+    PyObject **items = PySequence_Fast_ITEMS(seq);
+    for (Py_ssize_t i = 0; i < d; i++) {
+        out[i] = PyFloat_AsDouble(items[i]);
+        if (out[i] == -1.0 && PyErr_Occurred()) { Py_DECREF(seq); return -1; }
+    }
+    Py_DECREF(seq);
+    return 0;
+}
+
+/* between(a, b, ts float64[m], cols int32[k], lo float64[k], hi float64[k]) -> bytes of codes for the
+ * rows a + (b - a) t, t in ts, in that order (the motion checker's edge, every column linear):
+ * 3 out of bounds (a column of cols past [lo, hi] by more than DBL_EPSILON, or not finite),
+ * else 0 colliding, 1 free, 2 undecided; the codes stop after the first 0 or 3. */
+static PyObject *Checker_between(Checker *c, PyObject *args) {
+    PyObject *oa, *ob, *ot, *oc, *ol, *oh;
+    if (!PyArg_ParseTuple(args, "OOOOOO", &oa, &ob, &ot, &oc, &ol, &oh)) return NULL;
+    Py_ssize_t d = PyObject_Length(oa);
+    if (d < 0) return NULL;
+    if (d > 1024) { PyErr_SetString(PyExc_ValueError, "between: rows of more than 1024 numbers"); return NULL; }
+    double a[1024], b[1024], row[1024];
+    if (read_row(oa, a, d, "a") < 0 || read_row(ob, b, d, "b") < 0) return NULL;
+    Py_buffer t, k, lo, hi;
+    if (get_buffer(ot, &t, 8, "ts") < 0) return NULL;
+    if (get_buffer(oc, &k, 4, "cols") < 0) { PyBuffer_Release(&t); return NULL; }
+    if (get_buffer(ol, &lo, 8, "lo") < 0) { PyBuffer_Release(&t); PyBuffer_Release(&k); return NULL; }
+    if (get_buffer(oh, &hi, 8, "hi") < 0) {
+        PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); return NULL;
+    }
+    PyObject *res = NULL;
+    Py_ssize_t m = t.len / 8, nk = k.len / 4;
+    const double *ts = (const double *)t.buf, *L = (const double *)lo.buf, *H = (const double *)hi.buf;
+    const int *cols = (const int *)k.buf;
+    char *codes = NULL;
+    if (lo.len != 8 * nk || hi.len != 8 * nk) {
+        PyErr_SetString(PyExc_ValueError, "between: cols, lo and hi differ in length");
+        goto out;
+    }
+    for (Py_ssize_t j = 0; j < nk; j++)
+        if (cols[j] < 0 || cols[j] >= d) { PyErr_SetString(PyExc_ValueError, "between: a column past the row"); goto out; }
+    codes = (char *)malloc(m ? m : 1);
+    if (!codes) { PyErr_NoMemory(); goto out; }
+    Py_ssize_t n = 0;
+    for (; n < m; n++) {
+        double tt = ts[n];
+        for (Py_ssize_t j = 0; j < d; j++) row[j] = a[j] + (b[j] - a[j]) * tt;   /* numpy's a + (b - a) t */
+        int bad = 0;
+        for (Py_ssize_t j = 0; j < nk && !bad; j++) {
+            double x = row[cols[j]];
+            bad = x - DBL_EPSILON > H[j] || x + DBL_EPSILON < L[j] || !isfinite(x);
+        }
+        if (bad) { codes[n++] = 3; break; }
+        if (place_values(c, row, d) < 0) goto out;
+        int v = decide(c);
+        codes[n] = (char)(v < 0 ? 2 : v);
+        if (v == 0) { n++; break; }
+    }
+    res = PyBytes_FromStringAndSize(codes, n);
+out:
+    free(codes);
+    PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); PyBuffer_Release(&hi);
+    return res;
+}
+
 /* ------------------------------------------------------------------ construction */
 
 static int get_buffer(PyObject *obj, Py_buffer *view, Py_ssize_t itemsize, const char *what) {
@@ -805,6 +880,7 @@ static PyMethodDef Checker_methods[] = {
     {"set_layout", (PyCFunction)Checker_set_layout, METH_VARARGS, "Set where a robot's numbers sit in a Conf row."},
     {"verdict", (PyCFunction)Checker_verdict, METH_O, "1 free, 0 colliding, -1 undecided for a Conf row."},
     {"verdicts", (PyCFunction)Checker_verdicts, METH_VARARGS, "Codes 0 colliding, 1 free, 2 undecided of rows."},
+    {"between", (PyCFunction)Checker_between, METH_VARARGS, "Codes of the rows of an edge, bounds first (3: out)."},
     {"link_frames", (PyCFunction)Checker_link_frames, METH_VARARGS, "A robot's link frames at a Conf row."},
     {"stats", (PyCFunction)Checker_stats, METH_NOARGS, "Counters of the calls so far."},
     {NULL, NULL, 0, NULL}

@@ -93,8 +93,9 @@ def prepare(pieces) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Convex pieces [(V, F)] as the checker takes them: (vertices, adjacency start, neighbours)."""
     out = []
     for v, f in pieces:
-        v = np.ascontiguousarray(v, dtype=np.float64)
-        out.append((v, *_adjacency(len(v), f)))
+        v = np.ascontiguousarray(v, dtype=np.float64).reshape(-1, 3)
+        if len(v):
+            out.append((v, *_adjacency(len(v), f)))
     return out
 
 
@@ -168,6 +169,13 @@ class CompiledChecker:
         first_only they stop after the first colliding row."""
         rows = np.ascontiguousarray(rows, dtype=np.float64)
         return self._c.verdicts(rows, rows.shape[1], bool(first_only))
+
+    def between(self, a: list, b: list, ts: np.ndarray, cols: np.ndarray, lo: np.ndarray,
+                hi: np.ndarray) -> bytes:
+        """Codes of an edge's rows a + (b - a) t, t in ts (float64), in order: 3 out of bounds (a
+        column of cols (int32) past [lo, hi] by more than DBL_EPSILON, or not finite), else as
+        `verdicts`; they stop after the first 0 or 3."""
+        return self._c.between(a, b, ts, cols, lo, hi)
 
     def link_frames(self, row: list, robot: int = 0) -> list[np.ndarray]:
         """The 4x4 world frame of every link of a robot at a Conf row, as the checker computes it."""

@@ -37,6 +37,7 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 from time import perf_counter
 from pathlib import Path
@@ -160,6 +161,7 @@ class PybulletWorld:
         self._fresh = True                                # the compiled checker has today's triangles
         self._local: dict[str, list] = {}                 # obstacle -> per link: triangles in its frame
         self._prepared: dict = {}                         # robot / ("held", obstacle) -> prepared pieces
+        self._use_compiled = False                        # the compiled checker was asked for and built
         self.undecided = 0                                # rows the compiled checker left to pybullet
         # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
         # over 4 copies decides an edge's interior states 20-50 % faster than 4 single checks for
@@ -179,6 +181,7 @@ class PybulletWorld:
             self._build_robots()
             if compiled and compiled_available():
                 self._fast = self._compiled()
+                self._use_compiled = True
             if problem.attached:
                 self.set_conf(problem.conf(problem.init))
                 for a in problem.attached:
@@ -637,7 +640,7 @@ class PybulletWorld:
         self._attached[obstacle] = att
         self._hot.clear()
         self._seen = None
-        if self._fast is not None:
+        if self._use_compiled:
             self._fast = self._compiled()
 
     def _touches(self, rob: _Robot, ob: _Obstacle) -> bool:
@@ -669,7 +672,7 @@ class PybulletWorld:
                 p.setCollisionFilterGroupMask(static, -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
         self._seen = None
-        if self._fast is not None:
+        if self._use_compiled:
             self._fast = self._compiled()
 
     @property
@@ -873,8 +876,17 @@ class PybulletWorld:
         self._fast.set_triangles(self._triangles())
         self._fresh = True
 
-    def _compiled(self) -> CompiledChecker:
-        """The compiled checker of this world's robots, held and other obstacles (see fastcheck.py)."""
+    def _compiled(self) -> CompiledChecker | None:
+        """The compiled checker of this world's robots, held and other obstacles (see fastcheck.py),
+        or None (with a warning) when it refuses the model; pybullet then decides alone."""
+        try:
+            return self._build_compiled()
+        except (ValueError, MemoryError) as exc:
+            warnings.warn(f"{self.problem.file}: the compiled collision checker refused this scene ({exc}); "
+                          "pybullet decides every check alone", stacklevel=3)
+            return None
+
+    def _build_compiled(self) -> CompiledChecker:
         prepared = self._prepared
         specs = []
         for rob in self._robots:
@@ -1002,6 +1014,37 @@ class PybulletWorld:
             if not verdicts[-1]:
                 return start + len(verdicts) - 1
         return -1
+
+    def first_invalid_between(self, a: list, b: list, ts: np.ndarray, cols: np.ndarray, lo: np.ndarray,
+                              hi: np.ndarray) -> int | None:
+        """Index of the first row a + (b - a) t (t in ts, in order; every column linear) that is out
+        of the bounds [lo, hi] at the columns cols (by more than DBL_EPSILON, or not finite) or that
+        is_valid rejects, or -1; None when the compiled checker is not there to answer (then ask
+        first_invalid).  Rows after the first bad one are not decided."""
+        if self._fast is None or self._always:
+            return None
+        if self.problem.robot_controls is not self._controls:
+            self._layout()
+        if len(a) != self._row_size or len(b) != self._row_size:
+            return None                            # first_invalid gives the clear error
+        if not self._fresh:
+            self._refresh()
+        codes = self._fast.between(a, b, ts, cols, lo, hi)
+        checked = len(codes) - (codes[-1:] == b"\x03")
+        self.checks += checked
+        if checked:
+            t = float(ts[checked - 1])
+            self._now, self._stale = [x + (y - x) * t for x, y in zip(a, b)], True
+        if 2 in codes:
+            for i, code in enumerate(codes):
+                if code == 2:
+                    self.undecided += 1
+                    t = float(ts[i])
+                    code = self._decide([x + (y - x) * t for x, y in zip(a, b)])
+                if code != 1:
+                    return i
+            return -1
+        return len(codes) - 1 if codes and codes[-1] in (0, 3) else -1
 
     def prepare_batch(self) -> None:
         """Build the batch client now (otherwise the first is_valid_batch / first_invalid builds it)."""

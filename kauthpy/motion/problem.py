@@ -61,6 +61,8 @@ class MotionProblem:
 
     Optional fast paths (same answers as the row-by-row callables): first_invalid(rows) is the index
     of the first row is_valid rejects, in order, or -1 (the motion checker's edge test);
+    first_invalid_between(a, b, ts, cols, lo, hi) does the same for the rows a + (b - a) t of an edge
+    whose columns are all linear, bounds included (or answers None: then first_invalid is asked);
     controls_to_conf_batch (m, p) -> (m, d) and controls_within_bounds_batch (m, p) -> (m,) map and
     test many control vectors at once (the samplers draw them in blocks); slice_table(a, M, lo, hi)
     gives exact verdicts for the rows a + M z over a box of z, an object whose free(z as a list) is
@@ -77,6 +79,7 @@ class MotionProblem:
     is_valid_batch: Callable[[np.ndarray], np.ndarray] | None = None
     controls_within_bounds: Callable[[np.ndarray], bool] | None = None
     first_invalid: Callable[[np.ndarray], int] | None = None
+    first_invalid_between: Callable[..., int | None] | None = None
     controls_to_conf_batch: Callable[[np.ndarray], np.ndarray] | None = None
     controls_within_bounds_batch: Callable[[np.ndarray], np.ndarray] | None = None
     slice_table: Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], object | None] | None = None

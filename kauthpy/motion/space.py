@@ -598,6 +598,12 @@ class MotionChecker:
         self.is_valid = problem.is_valid
         self.is_valid_batch = problem.is_valid_batch
         self.first_invalid = getattr(problem, "first_invalid", None)
+        # an edge handed over as its two ends when every column interpolates linearly (no quaternion)
+        between = getattr(problem, "first_invalid_between", None)
+        self.between = between if between is not None and not len(layout.quat_idx) else None
+        self._bounds = (layout.lin_idx.astype(np.int32), np.ascontiguousarray(layout.lin_lo, dtype=float),
+                        np.ascontiguousarray(layout.lin_hi, dtype=float))
+        self._ts: dict[int, np.ndarray] = {}       # nd -> the fractions as an array
         self.leaf_lengths = np.asarray(leaf_lengths, dtype=float)
         self._lengths_py = self.leaf_lengths.tolist()
         self.counter = counter
@@ -702,6 +708,14 @@ class MotionChecker:
         if nd < 2:
             return True
         ts = self.fractions(nd)
+        if self.between is not None and self.table is None:
+            arr = self._ts.get(nd)
+            if arr is None:
+                arr = self._ts[nd] = np.array(ts)
+            bad = self.between(al, bl, arr, *self._bounds)
+            if bad is not None:
+                self.counter.calls += len(ts) if bad < 0 else bad + 1
+                return bad < 0
         if nd > ARRAY_EDGE:
             return self._rows_valid(self.layout.interp_array(np.array(al), np.array(bl), ts))
         return self._rows_valid(self.layout.interp_lists(al, bl, ts))
