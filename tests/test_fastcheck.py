@@ -168,12 +168,15 @@ def test_without_the_extension_the_world_runs_on_pybullet(cache):
 
 @needs_compiled
 @needs_corpus
-def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(cache):
-    """first_invalid_between (the compiled edge: rows, bounds and verdicts in C) answers what the
-    motion checker's own rows (numpy interpolation, bounds, first_invalid) answer, edge by edge."""
+@pytest.mark.parametrize("name", ["UR5/ur5_table.xml", "Ele_hole_SE3/OMPL_RRT_ele_hole_SE3.xml",
+                                  "TX90_R6_mobileBase/OMPL_RRT_Staubli_R6_mobileBase_two_columns.xml"])
+def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(name, cache):
+    """first_invalid_between (the compiled edge: rows, slerped quaternions, bounds and verdicts in C)
+    answers what the motion checker's own rows (numpy interpolation, bounds, first_invalid) answer,
+    edge by edge, and its rows are the motion checker's bit for bit."""
     from kauthpy.motion.space import CheckCounter, Layout, MotionChecker, OmplSpace, edge_resolution
     from kauthpy.planning import motion_problem
-    problem = load_problem(DEMOS / "UR5/ur5_table.xml", models=(MODELS,))
+    problem = load_problem(DEMOS / name, models=(MODELS,))
     with PybulletWorld(problem, cache_dir=cache) as world:
         mp = motion_problem(problem, world)
         layout = Layout(mp.robots)
@@ -185,11 +188,16 @@ def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(cache):
         rng = np.random.default_rng(7)
         k = problem.robot_controls.size
         outcomes = set()
-        for i in range(300):
+        for i in range(120):
             a = problem.conf(rng.random(k))
-            b = a + rng.normal(size=a.size) * (0.05 if i % 3 else 2.0)      # some leave the bounds
-            al, bl = a.tolist(), b.tolist()
+            c = np.clip(rng.random(k) * 0.2 - 0.1 + problem.robot_controls.check(rng.random(k)), 0, 1)
+            b = problem.conf(c) if i % 2 else a + rng.normal(size=a.size) * (0.05 if i % 3 else 2.0)
+            al, bl = a.tolist(), b.tolist()                                   # some leave the bounds
             nd = fast.segment_count(a, b)
+            if 2 <= nd <= 300:
+                ts = fast.fractions(nd)
+                mine = np.array([world._fast.row_between(al, bl, t, *fast._bounds[3:]) for t in ts])
+                assert np.array_equal(mine, layout.interp_array(a, b, ts), equal_nan=True)
             before = (fast.counter.calls, plain.counter.calls)
             got = fast.interior_valid(al, bl, nd)
             assert got == plain.interior_valid(al, bl, nd), i
@@ -198,3 +206,4 @@ def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(cache):
         assert outcomes == {True, False}
         with pytest.raises(ValueError):
             world._fast.between(al, bl[:-1], np.array([0.5]), *fast._bounds)
+        assert len(layout.quat_idx) == (0 if name.startswith("UR5") else 1)

@@ -589,13 +589,78 @@ static int read_row(PyObject *row, double *out, Py_ssize_t d, const char *what) 
     return 0;
 }
 
-/* between(a, b, ts float64[m], cols int32[k], lo float64[k], hi float64[k]) -> bytes of codes for the
- * rows a + (b - a) t, t in ts, in that order (the motion checker's edge, every column linear):
- * 3 out of bounds (a column of cols past [lo, hi] by more than DBL_EPSILON, or not finite),
- * else 0 colliding, 1 free, 2 undecided; the codes stop after the first 0 or 3. */
+/* Per quaternion of an edge (4 columns of quats): q1[4], q2[4], theta, 1 / sin theta, sign of s1,
+ * as space.Layout.interp_array sets its slerp up (within qeps of parallel: no slerp). */
+static void slerp_setup(const double *a, const double *b, const int *quats, Py_ssize_t nq, double qeps,
+                        double Q[][11]) {
+    for (Py_ssize_t g = 0; g < nq; g++) {
+        double *q = Q[g];
+        for (int i = 0; i < 4; i++) { q[i] = a[quats[4*g + i]]; q[4 + i] = b[quats[4*g + i]]; }
+        double dq = q[0] * q[4] + q[1] * q[5] + q[2] * q[6] + q[3] * q[7];
+        double adq = fabs(dq);
+        q[8] = adq > 1.0 - qeps ? 0.0 : acos(adq);
+        q[9] = q[8] > DBL_EPSILON ? 1.0 / sin(q[8]) : 0.0;
+        q[10] = dq < 0 ? -1.0 : 1.0;
+    }
+}
+
+/* The edge's row at fraction t, bit for bit Layout.interp_array's: a + (b - a) t, then the slerps. */
+static void edge_row(const double *a, const double *b, Py_ssize_t d, double t, const int *quats, Py_ssize_t nq,
+                     double Q[][11], double *row) {
+    for (Py_ssize_t j = 0; j < d; j++) row[j] = a[j] + (b[j] - a[j]) * t;
+    for (Py_ssize_t g = 0; g < nq; g++) {
+        const double *q = Q[g];
+        if (q[8] > DBL_EPSILON) {
+            double s0 = sin((1.0 - t) * q[8]), s1 = sin(t * q[8]);
+            if (q[10] < 0) s1 = -s1;
+            for (int i = 0; i < 4; i++) row[quats[4*g + i]] = (q[i] * s0 + q[4 + i] * s1) * q[9];
+        } else {
+            for (int i = 0; i < 4; i++) row[quats[4*g + i]] = q[i];
+        }
+    }
+}
+
+/* row_between(a, b, t, quats int32[4 q], qeps) -> the edge's row at t as a list (see between). */
+static PyObject *Checker_row_between(Checker *c, PyObject *args) {
+    PyObject *oa, *ob, *oq;
+    double t, qeps;
+    if (!PyArg_ParseTuple(args, "OOdOd", &oa, &ob, &t, &oq, &qeps)) return NULL;
+    Py_ssize_t d = PyObject_Length(oa);
+    if (d < 0) return NULL;
+    if (d > 1024) { PyErr_SetString(PyExc_ValueError, "row_between: rows of more than 1024 numbers"); return NULL; }
+    double a[1024], b[1024], row[1024], Q[64][11];
+    if (read_row(oa, a, d, "a") < 0 || read_row(ob, b, d, "b") < 0) return NULL;
+    Py_buffer qb;
+    if (get_buffer(oq, &qb, 16, "quats") < 0) return NULL;
+    Py_ssize_t nq = qb.len / 16;
+    const int *quats = (const int *)qb.buf;
+    for (Py_ssize_t j = 0; j < 4 * nq; j++)
+        if (quats[j] < 0 || quats[j] >= d) nq = -1;
+    if (nq < 0 || nq > 64) {
+        PyBuffer_Release(&qb);
+        PyErr_SetString(PyExc_ValueError, "row_between: bad quaternion columns");
+        return NULL;
+    }
+    slerp_setup(a, b, quats, nq, qeps, Q);
+    edge_row(a, b, d, t, quats, nq, Q, row);
+    PyBuffer_Release(&qb);
+    PyObject *out = PyList_New(d);
+    if (!out) return NULL;
+    for (Py_ssize_t j = 0; j < d; j++) PyList_SET_ITEM(out, j, PyFloat_FromDouble(row[j]));
+    return out;
+}
+
+/* between(a, b, ts float64[m], cols int32[k], lo float64[k], hi float64[k], quats int32[4 q], qeps)
+ * -> bytes of codes for the rows of the edge a -> b at the fractions ts, in that order, as the motion
+ * checker interpolates them (space.Layout.interp_array, bit for bit): a + (b - a) t, and each
+ * quaternion (4 columns of quats) slerped, the shorter way, within qeps of parallel: a's.  Codes:
+ * 3 out of bounds (a column of cols past [lo, hi] by more than DBL_EPSILON, or not finite; a
+ * quaternion's norm off 1 by qeps or more), else 0 colliding, 1 free, 2 undecided; they stop after
+ * the first 0 or 3. */
 static PyObject *Checker_between(Checker *c, PyObject *args) {
-    PyObject *oa, *ob, *ot, *oc, *ol, *oh;
-    if (!PyArg_ParseTuple(args, "OOOOOO", &oa, &ob, &ot, &oc, &ol, &oh)) return NULL;
+    PyObject *oa, *ob, *ot, *oc, *ol, *oh, *oq;
+    double qeps;
+    if (!PyArg_ParseTuple(args, "OOOOOOOd", &oa, &ob, &ot, &oc, &ol, &oh, &oq, &qeps)) return NULL;
     Py_ssize_t d = PyObject_Length(oa);
     if (d < 0) return NULL;
     if (d > 1024) { PyErr_SetString(PyExc_ValueError, "between: rows of more than 1024 numbers"); return NULL; }
@@ -608,27 +673,42 @@ static PyObject *Checker_between(Checker *c, PyObject *args) {
     if (get_buffer(oh, &hi, 8, "hi") < 0) {
         PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); return NULL;
     }
+    Py_buffer qb;
+    if (get_buffer(oq, &qb, 16, "quats") < 0) {
+        PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); PyBuffer_Release(&hi); return NULL;
+    }
     PyObject *res = NULL;
-    Py_ssize_t m = t.len / 8, nk = k.len / 4;
+    Py_ssize_t m = t.len / 8, nk = k.len / 4, nq = qb.len / 16;
     const double *ts = (const double *)t.buf, *L = (const double *)lo.buf, *H = (const double *)hi.buf;
-    const int *cols = (const int *)k.buf;
+    const int *cols = (const int *)k.buf, *quats = (const int *)qb.buf;
     char *codes = NULL;
+    double Q[64][11];                 /* per quaternion: q1[4], q2[4], theta, d, sign of s1 */
     if (lo.len != 8 * nk || hi.len != 8 * nk) {
         PyErr_SetString(PyExc_ValueError, "between: cols, lo and hi differ in length");
         goto out;
     }
+    if (nq > 64) { PyErr_SetString(PyExc_ValueError, "between: more than 64 quaternions"); goto out; }
     for (Py_ssize_t j = 0; j < nk; j++)
         if (cols[j] < 0 || cols[j] >= d) { PyErr_SetString(PyExc_ValueError, "between: a column past the row"); goto out; }
+    for (Py_ssize_t j = 0; j < 4 * nq; j++)
+        if (quats[j] < 0 || quats[j] >= d) { PyErr_SetString(PyExc_ValueError, "between: a column past the row"); goto out; }
+    slerp_setup(a, b, quats, nq, qeps, Q);
     codes = (char *)malloc(m ? m : 1);
     if (!codes) { PyErr_NoMemory(); goto out; }
     Py_ssize_t n = 0;
     for (; n < m; n++) {
-        double tt = ts[n];
-        for (Py_ssize_t j = 0; j < d; j++) row[j] = a[j] + (b[j] - a[j]) * tt;   /* numpy's a + (b - a) t */
+        edge_row(a, b, d, ts[n], quats, nq, Q, row);
         int bad = 0;
         for (Py_ssize_t j = 0; j < nk && !bad; j++) {
             double x = row[cols[j]];
             bad = x - DBL_EPSILON > H[j] || x + DBL_EPSILON < L[j] || !isfinite(x);
+        }
+        for (Py_ssize_t g = 0; g < nq && !bad; g++) {  /* Layout.in_bounds_rows on a quaternion */
+            const int *qi = quats + 4 * g;
+            double n2 = row[qi[0]] * row[qi[0]] + row[qi[1]] * row[qi[1]] + row[qi[2]] * row[qi[2]]
+                        + row[qi[3]] * row[qi[3]];
+            double norm = fabs(n2 - 1.0) > DBL_EPSILON ? sqrt(n2) : 1.0;
+            bad = !(fabs(norm - 1.0) < qeps);
         }
         if (bad) { codes[n++] = 3; break; }
         if (place_values(c, row, d) < 0) goto out;
@@ -639,7 +719,7 @@ static PyObject *Checker_between(Checker *c, PyObject *args) {
     res = PyBytes_FromStringAndSize(codes, n);
 out:
     free(codes);
-    PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); PyBuffer_Release(&hi);
+    PyBuffer_Release(&t); PyBuffer_Release(&k); PyBuffer_Release(&lo); PyBuffer_Release(&hi); PyBuffer_Release(&qb);
     return res;
 }
 
@@ -881,6 +961,7 @@ static PyMethodDef Checker_methods[] = {
     {"verdict", (PyCFunction)Checker_verdict, METH_O, "1 free, 0 colliding, -1 undecided for a Conf row."},
     {"verdicts", (PyCFunction)Checker_verdicts, METH_VARARGS, "Codes 0 colliding, 1 free, 2 undecided of rows."},
     {"between", (PyCFunction)Checker_between, METH_VARARGS, "Codes of the rows of an edge, bounds first (3: out)."},
+    {"row_between", (PyCFunction)Checker_row_between, METH_VARARGS, "The row of an edge at a fraction, as a list."},
     {"link_frames", (PyCFunction)Checker_link_frames, METH_VARARGS, "A robot's link frames at a Conf row."},
     {"stats", (PyCFunction)Checker_stats, METH_NOARGS, "Counters of the calls so far."},
     {NULL, NULL, 0, NULL}

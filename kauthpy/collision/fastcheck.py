@@ -170,12 +170,17 @@ class CompiledChecker:
         rows = np.ascontiguousarray(rows, dtype=np.float64)
         return self._c.verdicts(rows, rows.shape[1], bool(first_only))
 
-    def between(self, a: list, b: list, ts: np.ndarray, cols: np.ndarray, lo: np.ndarray,
-                hi: np.ndarray) -> bytes:
-        """Codes of an edge's rows a + (b - a) t, t in ts (float64), in order: 3 out of bounds (a
-        column of cols (int32) past [lo, hi] by more than DBL_EPSILON, or not finite), else as
-        `verdicts`; they stop after the first 0 or 3."""
-        return self._c.between(a, b, ts, cols, lo, hi)
+    def between(self, a: list, b: list, ts: np.ndarray, cols: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                quats: np.ndarray, qeps: float) -> bytes:
+        """Codes of the rows of the edge a -> b at the fractions ts, as the motion checker
+        interpolates them (linear, quaternions of quats (int32, 4 a row) slerped): 3 out of bounds (a
+        column of cols past [lo, hi] by more than DBL_EPSILON or not finite, a quaternion's norm
+        off 1 by qeps), else as `verdicts`; they stop after the first 0 or 3."""
+        return self._c.between(a, b, ts, cols, lo, hi, quats, float(qeps))
+
+    def row_between(self, a: list, b: list, t: float, quats: np.ndarray, qeps: float) -> list:
+        """The row of the edge a -> b at fraction t, as `between` computes it."""
+        return self._c.row_between(a, b, float(t), quats, float(qeps))
 
     def link_frames(self, row: list, robot: int = 0) -> list[np.ndarray]:
         """The 4x4 world frame of every link of a robot at a Conf row, as the checker computes it."""

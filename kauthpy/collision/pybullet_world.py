@@ -1016,11 +1016,11 @@ class PybulletWorld:
         return -1
 
     def first_invalid_between(self, a: list, b: list, ts: np.ndarray, cols: np.ndarray, lo: np.ndarray,
-                              hi: np.ndarray) -> int | None:
-        """Index of the first row a + (b - a) t (t in ts, in order; every column linear) that is out
-        of the bounds [lo, hi] at the columns cols (by more than DBL_EPSILON, or not finite) or that
-        is_valid rejects, or -1; None when the compiled checker is not there to answer (then ask
-        first_invalid).  Rows after the first bad one are not decided."""
+                              hi: np.ndarray, quats: np.ndarray, qeps: float) -> int | None:
+        """Index of the first row of the edge a -> b at the fractions ts (in order; linear, the
+        quaternions at quats slerped: the motion checker's interpolation) that is out of bounds (see
+        CompiledChecker.between) or that is_valid rejects, or -1; None when the compiled checker is
+        not there to answer (then ask first_invalid).  Rows after the first bad one are not decided."""
         if self._fast is None or self._always:
             return None
         if self.problem.robot_controls is not self._controls:
@@ -1029,18 +1029,16 @@ class PybulletWorld:
             return None                            # first_invalid gives the clear error
         if not self._fresh:
             self._refresh()
-        codes = self._fast.between(a, b, ts, cols, lo, hi)
+        codes = self._fast.between(a, b, ts, cols, lo, hi, quats, qeps)
         checked = len(codes) - (codes[-1:] == b"\x03")
         self.checks += checked
         if checked:
-            t = float(ts[checked - 1])
-            self._now, self._stale = [x + (y - x) * t for x, y in zip(a, b)], True
+            self._now, self._stale = self._fast.row_between(a, b, float(ts[checked - 1]), quats, qeps), True
         if 2 in codes:
             for i, code in enumerate(codes):
                 if code == 2:
                     self.undecided += 1
-                    t = float(ts[i])
-                    code = self._decide([x + (y - x) * t for x, y in zip(a, b)])
+                    code = self._decide(self._fast.row_between(a, b, float(ts[i]), quats, qeps))
                 if code != 1:
                     return i
             return -1

@@ -598,11 +598,12 @@ class MotionChecker:
         self.is_valid = problem.is_valid
         self.is_valid_batch = problem.is_valid_batch
         self.first_invalid = getattr(problem, "first_invalid", None)
-        # an edge handed over as its two ends when every column interpolates linearly (no quaternion)
-        between = getattr(problem, "first_invalid_between", None)
-        self.between = between if between is not None and not len(layout.quat_idx) else None
+        # an edge handed over as its two ends: the world interpolates and bounds-checks it as we would
+        self.between = getattr(problem, "first_invalid_between", None)
         self._bounds = (layout.lin_idx.astype(np.int32), np.ascontiguousarray(layout.lin_lo, dtype=float),
-                        np.ascontiguousarray(layout.lin_hi, dtype=float))
+                        np.ascontiguousarray(layout.lin_hi, dtype=float),
+                        np.ascontiguousarray(layout.quat_idx, dtype=np.int32).reshape(-1),
+                        MAX_QUATERNION_NORM_ERROR)
         self._ts: dict[int, np.ndarray] = {}       # nd -> the fractions as an array
         self.leaf_lengths = np.asarray(leaf_lengths, dtype=float)
         self._lengths_py = self.leaf_lengths.tolist()
