@@ -394,11 +394,83 @@ static inline int sphere_box(const double *c, double r, const double *lo, const 
     return d <= r * r;
 }
 
+/* Oriented boxes: a piece's vertex box in its link frame (centre wc, half extents h, axes the
+ * columns of its link's rotation).  A box holds its piece, so a box farther than m from a shape
+ * leaves the piece farther than m too. */
+
+/* Is the piece's box farther than m from the other piece's box (15 separating axes)? */
+static int boxes_apart(const Piece *p, const Piece *q, double m) {
+    const double *A = p->tf->R, *B = q->tf->R;    /* axis i of a box: column i (R[3 k + i]) */
+    double C[3][3], AC[3][3], T[3], t[3];
+    sub3(q->wc, p->wc, t);
+    for (int i = 0; i < 3; i++) {
+        T[i] = A[i] * t[0] + A[3 + i] * t[1] + A[6 + i] * t[2];
+        for (int j = 0; j < 3; j++) {
+            C[i][j] = A[i] * B[j] + A[3 + i] * B[3 + j] + A[6 + i] * B[6 + j];
+            AC[i][j] = fabs(C[i][j]) + 1e-9;       /* a margin for near-parallel edge axes */
+        }
+    }
+    const double *a = p->h, *b = q->h;
+    for (int i = 0; i < 3; i++)
+        if (fabs(T[i]) > a[i] + b[0] * AC[i][0] + b[1] * AC[i][1] + b[2] * AC[i][2] + m) return 1;
+    for (int j = 0; j < 3; j++) {
+        double tj = T[0] * C[0][j] + T[1] * C[1][j] + T[2] * C[2][j];
+        if (fabs(tj) > a[0] * AC[0][j] + a[1] * AC[1][j] + a[2] * AC[2][j] + b[j] + m) return 1;
+    }
+    for (int i = 0; i < 3; i++) {
+        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; j++) {
+            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            double ra = a[i1] * AC[i2][j] + a[i2] * AC[i1][j];
+            double rb = b[j1] * AC[i][j2] + b[j2] * AC[i][j1];
+            double tl = fabs(T[i2] * C[i1][j] - T[i1] * C[i2][j]);
+            /* the axis A_i x B_j has length sin(angle) <= 1: a margin m on it is at most m */
+            if (tl > ra + rb + m) return 1;
+        }
+    }
+    return 0;
+}
+
+/* Is the piece's box farther than m from triangle tri (13 separating axes)? */
+static int box_triangle_apart(const Piece *p, const double *tri, double m) {
+    const double *R = p->tf->R;
+    double v[3][3], e[3][3];
+    for (int k = 0; k < 3; k++) {               /* the triangle in the box's frame */
+        double d[3]; sub3(tri + 3 * k, p->wc, d);
+        for (int i = 0; i < 3; i++) v[k][i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2];
+    }
+    sub3(v[1], v[0], e[0]); sub3(v[2], v[1], e[1]); sub3(v[0], v[2], e[2]);
+    const double *h = p->h;
+    for (int i = 0; i < 3; i++) {                /* the box's faces */
+        double lo = min3(v[0][i], v[1][i], v[2][i]), hi = max3(v[0][i], v[1][i], v[2][i]);
+        if (lo > h[i] + m || hi < -h[i] - m) return 1;
+    }
+    double n[3]; cross3(e[0], e[1], n);         /* the triangle's plane */
+    {
+        double r = h[0] * fabs(n[0]) + h[1] * fabs(n[1]) + h[2] * fabs(n[2]);
+        double dd = dot3(n, v[0]), len = sqrt(dot3(n, n));
+        if (len > 0 && fabs(dd) > r + m * len) return 1;
+    }
+    for (int i = 0; i < 3; i++)                  /* box axis x triangle edge */
+        for (int k = 0; k < 3; k++) {
+            double L[3] = {0, 0, 0};
+            int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+            L[i1] = -e[k][i2]; L[i2] = e[k][i1];   /* unit axis i x e_k */
+            double len = sqrt(L[i1] * L[i1] + L[i2] * L[i2]);
+            if (!(len > 1e-12)) continue;
+            double p0 = dot3(L, v[0]), p1 = dot3(L, v[1]), p2 = dot3(L, v[2]);
+            double r = h[i1] * fabs(L[i1]) + h[i2] * fabs(L[i2]);
+            if (min3(p0, p1, p2) > r + m * len || max3(p0, p1, p2) < -r - m * len) return 1;
+        }
+    return 0;
+}
+
 /* ------------------------------------------------------------------ the verdict */
 
 static int piece_triangle(Checker *c, Piece *p, int t, double lo, double hi) {
     Shape A = {p, NULL}, B = {NULL, c->tris + 9 * t};
     const double *tri = B.tri, *tn = c->normals + 3 * t;
+    if (hi >= 0 && box_triangle_apart(p, tri, hi)) return 1;
     /* the triangle's own plane first: it separates a piece lying on one side of it */
     double side[3], off[3];
     sub3(p->wc, tri, off);
@@ -416,6 +488,7 @@ static int piece_pair(Checker *c, int k, double lo, double hi) {
     double g[3]; sub3(q->wc, p->wc, g);
     double reach = p->r + q->r + hi;
     if (dot3(g, g) > reach * reach) return 1;
+    if (hi >= 0 && boxes_apart(p, q, hi)) return 1;
     Shape A = {p, NULL}, B = {q, NULL};
     /* the direction that separated them at the last row first: neighbouring rows share it */
     double *axis = c->axes + 3 * k;
