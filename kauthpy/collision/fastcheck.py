@@ -151,6 +151,7 @@ class CompiledChecker:
                 pairs += [(i, j) for i in ours for j in theirs]
         c.set_pairs(np.array(pairs, np.int32).reshape(-1))
         self.set_triangles(triangles)
+        self.verdict = c.verdict               # the hot path: the C method itself, no Python frame
 
     def set_triangles(self, triangles: np.ndarray) -> None:
         """Replace the obstacles' triangles ((t, 3, 3), world frame)."""
