@@ -12,7 +12,7 @@ one process per run instead (as Kautham was measured).  The time is MotionResult
 planner's own solve call (no loading, no simplification), as Kautham's figures are OMPL's
 SimpleSetup::solve time.  --extra adds the corpus problems that used to miss their own time limit.
 --baseline TREE (an older source tree, e.g. `git archive cfec917 | tar -x -C TREE`) runs that code
-on the same seeds, alternating with this one run by run, and adds a before/now table with the share
+on the same seeds, right after this one's runs of each problem, and adds a before/now table with the share
 of bit-identical paths.
 
 Prints a Markdown table (solved count, median / min / max solve time, Kautham's median and the
@@ -71,15 +71,14 @@ NOTES = [
     "(problems whose map is not separable, e.g. Ele_hole's rotating base, and planners without a C++ "
     "counterpart in the wheel, e.g. LazyRRT). Validated: solved runs whose final path passed "
     "kauthpy.motion.validate at the planner's resolution.",
-    "Where the time goes: a collision check is pybullet's detection pass, its contact list and the "
-    "fresh `getClosestPoints` queries of pairs it cannot trust (about 20-35 µs for the s-passage "
-    "cube, 30-70 µs for the UR5, 80-110 µs for the TX90, whose link hulls are simplified from "
-    "300-1,200 vertices to 90-390 within 0.5 mm and whose two columns are convex bodies, both with "
-    "exact fallbacks; see README, Collision verdicts), plus about 10 µs of Python "
-    "per check on the native path (the validity callback, the conf row of a reduced state as a list, "
-    "the motion checker) and OMPL's C++ with nanobind's calls into Python (10-20 µs an iteration). "
-    "Kautham's FCL answers a boolean mesh-mesh query on bounding-volume trees without penetration "
-    "depths, and its validity test is C++.",
+    "Where the time goes: a collision check is one call into the compiled checker (forward "
+    "kinematics, bounding volumes and GJK on the exact pieces, kauthpy/collision/_fastcheck.c: about "
+    "1-2 µs a row along the UR5's edges, 4 µs on random UR5 rows, 13 µs on the TX90's; pybullet "
+    "decides the few rows within 1e-4 m of touching), plus the motion checker's Python per edge "
+    "(interpolating the edge's rows, bounds) and OMPL's C++ with nanobind's calls into Python "
+    "(10-20 µs an iteration): at kauthpy's finer default resolution most of a solve is the edges' "
+    "interior rows. Before the compiled checker, a check was pybullet's detection pass, its contact "
+    "list and fresh `getClosestPoints` queries: 30-70 µs for the UR5, 80-110 µs for the TX90.",
 ]
 
 
@@ -157,22 +156,26 @@ class Worker:
 
 def run_problem(problem_file: str, resolution: str, seeds: list[int], per_run_process: bool,
                 baseline: Path | None) -> tuple[list[dict], list[dict]]:
-    """(kauthpy runs, baseline runs); with a baseline, the two alternate seed by seed."""
+    """(kauthpy runs, baseline runs); with a baseline, its runs follow this tree's, back to back.
+
+    Measured: alternating the two trees run by run slowed both (each run found the caches full of
+    the other's data: the UR5's default-resolution median 0.079 s alternating, 0.063 s alone), so each
+    tree runs its seeds in a block, in a worker of its own, as a user runs one tree."""
     trees = [None] + ([baseline] if baseline else [])
     out: dict = {None: [], baseline: []}
-    workers = {} if per_run_process else {t: Worker(problem_file, resolution, t) for t in trees}
-    try:
-        for k, seed in enumerate(seeds):
-            for t in (trees if k % 2 == 0 else trees[::-1]):
+    for t in trees:
+        worker = None if per_run_process else Worker(problem_file, resolution, t)
+        try:
+            for seed in seeds:
                 if per_run_process:
                     w = Worker(problem_file, resolution, t)
                     out[t].append(w.solve(seed))
                     w.close()
                 else:
-                    out[t].append(workers[t].solve(seed))
-    finally:
-        for w in workers.values():
-            w.close()
+                    out[t].append(worker.solve(seed))
+        finally:
+            if worker is not None:
+                worker.close()
     return out[None], out[baseline] if baseline else []
 
 
@@ -243,7 +246,7 @@ def main(argv=None) -> int:
     ap.add_argument("--extra-runs", type=int, default=None, help="runs for the --extra problems (default --runs)")
     ap.add_argument("--baseline", type=Path, default=None, metavar="TREE",
                     help="an older kauthpy source tree (e.g. `git archive REV | tar -x -C TREE`): run it on the "
-                         "same seeds, alternating with this one, and add a before/now table")
+                         "same seeds, right after this one, and add a before/now table")
     ap.add_argument("--only", default=None, help="run only problems whose file name contains this text")
     ap.add_argument("--resolution", choices=RESOLUTIONS, default=None, help="only this resolution")
     ap.add_argument("--no-docs", action="store_true", help="do not write docs/benchmarks.md")
@@ -298,8 +301,8 @@ def main(argv=None) -> int:
              "µs / check is total solve time over total checks (planner overhead included).",
              ""] + table(results, problems) + ["", *NOTES]
     if base:
-        lines += ["", f"Before and now on the same seeds, the two alternating run by run in the same time window "
-                      f"(before: the tree `{args.baseline}`). Identical paths: solved runs of both whose raw "
+        lines += ["", "Before and now on the same seeds, each problem's runs of the two back to back, each "
+                      f"tree in a worker of its own (before: the tree `{args.baseline}`). Identical paths: solved runs of both whose raw "
                       f"solution path is bit for bit the same (RRT* and PRM stop on the clock, so their "
                       f"paths depend on the machine's speed).", ""]
         lines += baseline_table(results, base, same, problems)
