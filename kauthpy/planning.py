@@ -107,7 +107,8 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
         result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
         failures = []
         if result.path is not None and len(result.path):
-            failures = validate_path(mp, result.path, result.edge_resolution)
+            with world.pybullet_only():        # a second implementation of every check
+                failures = validate_path(mp, result.path, result.edge_resolution)
         return PlanOutcome(result, failures)
     finally:
         if own:

@@ -207,3 +207,18 @@ def test_edges_handed_over_by_their_ends_equal_the_motion_checkers_rows(name, ca
         with pytest.raises(ValueError):
             world._fast.between(al, bl[:-1], np.array([0.5]), *fast._bounds)
         assert len(layout.quat_idx) == (0 if name.startswith("UR5") else 1)
+
+
+@needs_compiled
+def test_pybullet_only_sets_the_compiled_checker_aside_for_the_block(cache):
+    """The independent re-validation of a path asks pybullet alone; the checker is back after it."""
+    problem = load_problem(DATA / "arm.xml")
+    with PybulletWorld(problem, cache_dir=cache) as world:
+        rows = _rows(problem, world, 40, seed=8)
+        truth = [world.is_valid(r) for r in rows]
+        calls = world._fast.stats()["calls"]
+        with world.pybullet_only():
+            assert [world.is_valid(r) for r in rows] == truth
+        assert world._fast.stats()["calls"] == calls       # none of them went to the compiled checker
+        assert [world.is_valid(r) for r in rows] == truth
+        assert world._fast.stats()["calls"] == calls + len(rows)

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from time import perf_counter
 from pathlib import Path
@@ -1043,6 +1044,17 @@ class PybulletWorld:
                     return i
             return -1
         return len(codes) - 1 if codes and codes[-1] in (0, 3) else -1
+
+    @contextmanager
+    def pybullet_only(self):
+        """Inside the block every verdict is pybullet's own, the compiled checker aside (the
+        independent re-validation of a path: a second implementation of every check)."""
+        fast, self._fast = self._fast, None
+        self._flush()
+        try:
+            yield self
+        finally:
+            self._fast = fast
 
     def prepare_batch(self) -> None:
         """Build the batch client now (otherwise the first is_valid_batch / first_invalid builds it)."""

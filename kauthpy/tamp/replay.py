@@ -274,7 +274,8 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
                 if prev[0] == flags:
                     stage(world, problem, flags, prev[1], poses, {})
                     mp = motion_problem_for(problem, flags, world, prev[1], rows[0])
-                    fails = validate_path(mp, np.vstack([prev[1], rows[0]]), res)
+                    with world.pybullet_only():
+                        fails = validate_path(mp, np.vstack([prev[1], rows[0]]), res)
                     rep.samples += _samples(mp, np.vstack([prev[1], rows[0]]), res)
                     if fails:
                         f = fails[0]
@@ -309,7 +310,8 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
             stage(world, problem, flags, rows[0], poses, {})
             carried = {}
         mp = motion_problem_for(problem, flags, world, rows[0], rows[-1])
-        fails = validate_path(mp, rows, res)
+        with world.pybullet_only():        # pybullet alone: a second implementation of every check
+            fails = validate_path(mp, rows, res)
         rep.samples += _samples(mp, rows, res)
         for f in fails[:MAX_ISSUES_PER_BLOCK]:
             row = _sample(mp, rows, f)
