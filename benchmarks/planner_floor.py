@@ -1,4 +1,4 @@
-"""What a motion check costs besides pybullet: the planners' floor on Kautham's demos.
+"""What a motion check costs besides the collision check: the planners' floor on Kautham's demos.
 
     python benchmarks/planner_floor.py [--seeds N] [--no-docs]
 
@@ -7,8 +7,9 @@ the file's planner at Kautham's edge resolution: first as usual, every verdict t
 gives recorded by conf row; then again with the same seed, every verdict answered from that record.
 The same seed gives the same tree, so the replay runs the very same planner work (OMPL's C++, the
 nanobind callbacks, kauthpy's Python) with the collision checks made free: its solve time over the
-checks is the floor per check, and the difference is what pybullet and the world's own Python
-cost.  Writes the section "## Motion planning: the floor without pybullet" of docs/benchmarks.md.
+checks is the floor per check, and the difference is what the collision check (the compiled
+checker, pybullet for the rows it leaves undecided) and the world's own Python cost.  Writes the
+section "## Motion planning: the floor without collision checks" of docs/benchmarks.md.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from kauthpy.planning import motion_problem, planner_params  # noqa: E402
 from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
 
 DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
-HEADING = "## Motion planning: the floor without pybullet"
+HEADING = "## Motion planning: the floor without collision checks"
 PROBLEMS = {"UR5/ur5_table.xml": ("UR5 table RRT", 0.0747),
             "TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml":
             ("TX90 mobile base RRTConnect", 0.2690)}
@@ -77,7 +78,7 @@ def section(results: dict, command: str) -> str:
              "(no batch pass), so the first is slower than the motion benchmark's. Solved seeds only; "
              "medians per check.", "",
              "| problem | seeds solved | solve, row by row [µs / check] | replay, checks free [µs / check] | "
-             "pybullet and the world's Python [µs / check] | checks (median) | Kautham's median solve "
+             "the collision check and the world's Python [µs / check] | checks (median) | Kautham's median solve "
              "[s] | solve at the floor, median [s] | a check's budget to match Kautham [µs] |",
              "|---|---|---|---|---|---|---|---|---|"]
     for name, (label, kautham) in PROBLEMS.items():
@@ -95,8 +96,10 @@ def section(results: dict, command: str) -> str:
                      f"{checks:.0f} | {kautham} | {statistics.median(t2 for _, t2, _ in runs):.3f} | {budget:.0f} |")
     lines += ["", "The floor is OMPL's C++ planner, nanobind's calls into Python, the reduced state's conf "
               "row and kauthpy's motion checker. A check's budget is Kautham's median solve time over the "
-              "median checks, less the floor: what pybullet and the world's Python may take for kauthpy to "
-              "match Kautham's median (README, Known gaps).", ""]
+              "median checks, less the floor: what the collision check and the world's Python may take for "
+              "kauthpy to match Kautham's median. The collision check is the compiled checker, pybullet "
+              "deciding the rows it leaves undecided; before it, pybullet and the world's Python took 42 "
+              "µs a check on the UR5 and 96 µs on the TX90, over those budgets.", ""]
     return "\n".join(lines)
 
 
