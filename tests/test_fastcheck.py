@@ -46,6 +46,15 @@ def _pair(problem, cache):
     return PybulletWorld(problem, cache_dir=cache), PybulletWorld(problem, cache_dir=cache, compiled=False)
 
 
+@pytest.fixture()
+def arm(cache):
+    """The toy arm problem, a world with the compiled checker and one on pybullet alone."""
+    problem = load_problem(DATA / "arm.xml")
+    fast, slow = _pair(problem, cache)
+    with fast, slow:
+        yield problem, fast, slow
+
+
 def _rows(problem, world, n: int, seed: int = 0) -> list[list[float]]:
     """n random Conf rows and the rows on both sides of world's boundary along n // 4 segments."""
     rng = np.random.default_rng(seed)
@@ -104,59 +113,53 @@ def test_forward_kinematics_equal_pybullet_links(cache):
 
 
 @needs_compiled
-def test_batches_equal_single_checks(cache):
-    problem = load_problem(DATA / "arm.xml")
-    fast, slow = _pair(problem, cache)
-    with fast, slow:
-        rows = np.array(_rows(problem, slow, 120, seed=4))
-        truth = np.array([slow.is_valid(r) for r in rows])
-        assert (fast.is_valid_batch(rows) == truth).all()
-        first = int(np.argmin(truth)) if not truth.all() else -1
-        assert fast.first_invalid(rows) == first
-        assert fast.first_invalid(rows[truth]) == -1
-        before = fast.checks
-        fast.first_invalid(rows)
-        assert fast.checks - before == first + 1          # the rows after the first invalid one are not decided
+def test_batches_equal_single_checks(arm):
+    problem, fast, slow = arm
+    rows = np.array(_rows(problem, slow, 120, seed=4))
+    truth = np.array([slow.is_valid(r) for r in rows])
+    assert (fast.is_valid_batch(rows) == truth).all()
+    first = int(np.argmin(truth)) if not truth.all() else -1
+    assert fast.first_invalid(rows) == first
+    assert fast.first_invalid(rows[truth]) == -1
+    before = fast.checks
+    fast.first_invalid(rows)
+    assert fast.checks - before == first + 1          # the rows after the first invalid one are not decided
 
 
 @needs_compiled
-def test_moved_obstacles_are_followed(cache):
+def test_moved_obstacles_are_followed(arm):
     """A moved obstacle moves the compiled checker's triangles."""
-    problem = load_problem(DATA / "arm.xml")
-    fast, slow = _pair(problem, cache)
-    with fast, slow:
-        rows = _rows(problem, slow, 80, seed=5)
-        truth = [slow.is_valid(r) for r in rows]
-        for world in (fast, slow):
-            pose = list(world.obstacle_pose("wall"))
-            pose[1] -= 0.26                               # into the beam's reach
-            world.set_obstacle_pose("wall", pose)
-        moved = [slow.is_valid(r) for r in rows]
-        assert moved != truth                             # the wall now stops the beam
-        assert [fast.is_valid(r) for r in rows] == moved
+    problem, fast, slow = arm
+    rows = _rows(problem, slow, 80, seed=5)
+    truth = [slow.is_valid(r) for r in rows]
+    for world in (fast, slow):
+        pose = list(world.obstacle_pose("wall"))
+        pose[1] -= 0.26                               # into the beam's reach
+        world.set_obstacle_pose("wall", pose)
+    moved = [slow.is_valid(r) for r in rows]
+    assert moved != truth                             # the wall now stops the beam
+    assert [fast.is_valid(r) for r in rows] == moved
 
 
 @needs_compiled
-def test_held_obstacles_are_checked_by_the_compiled_checker(cache):
+def test_held_obstacles_are_checked_by_the_compiled_checker(arm):
     """An attached obstacle rides on its link in the compiled checker too, and is let go on detach."""
-    problem = load_problem(DATA / "arm.xml")
-    fast, slow = _pair(problem, cache)
-    with fast, slow:
-        rows = _rows(problem, slow, 120, seed=6)
-        free = [slow.is_valid(r) for r in rows]
-        for world in (fast, slow):
-            world.set_conf([0.0])
-            world.attach("block", 0, 1)
-        held = [slow.is_valid(r) for r in rows]
-        assert held != free                               # the held block meets the wall
-        assert [fast.is_valid(r) for r in rows] == held
-        assert fast._fast.stats()["calls"] == len(rows)   # each row went to the compiled checker first
-        assert fast.undecided < len(rows) / 4
-        for world in (fast, slow):
-            world.set_conf([1.0])
-            world.detach("block")                         # left where the beam put it
-        assert [fast.is_valid(r) for r in rows] == [slow.is_valid(r) for r in rows]
-        assert fast.check([1.0]).collision_free == slow.check([1.0]).collision_free
+    problem, fast, slow = arm
+    rows = _rows(problem, slow, 120, seed=6)
+    free = [slow.is_valid(r) for r in rows]
+    for world in (fast, slow):
+        world.set_conf([0.0])
+        world.attach("block", 0, 1)
+    held = [slow.is_valid(r) for r in rows]
+    assert held != free                               # the held block meets the wall
+    assert [fast.is_valid(r) for r in rows] == held
+    assert fast._fast.stats()["calls"] == len(rows)   # each row went to the compiled checker first
+    assert fast.undecided < len(rows) / 4
+    for world in (fast, slow):
+        world.set_conf([1.0])
+        world.detach("block")                         # left where the beam put it
+    assert [fast.is_valid(r) for r in rows] == [slow.is_valid(r) for r in rows]
+    assert fast.check([1.0]).collision_free == slow.check([1.0]).collision_free
 
 
 def test_without_the_extension_the_world_runs_on_pybullet(cache):
