@@ -99,6 +99,29 @@ def test_corpus_rows_agree_with_pybullet(name, cache):
 
 @needs_compiled
 @needs_corpus
+def test_a_clearance_counts_for_every_pair_in_both_checkers(cache):
+    """touch > 0: the TX90's wrist links (link_4 and link_6) come within 1 cm of each other; pybullet's
+    detection pass reports two robot links only within their 1 mm margins, so the world asks fresh
+    queries of the moving pairs (_clear), and both checkers count the clearance for every pair."""
+    problem = load_problem(DEMOS / "TX90_R6_mobileBase/OMPL_RRT_Staubli_R6_mobileBase_two_columns.xml",
+                           models=(MODELS,))
+    fast = PybulletWorld(problem, cache_dir=cache, touch=0.01)
+    slow = PybulletWorld(problem, cache_dir=cache, touch=0.01, compiled=False)
+    bare = PybulletWorld(problem, cache_dir=cache, compiled=False)
+    with fast, slow, bare:
+        rows = _rows(problem, slow, 150, seed=9)
+        truth = [slow.is_valid(r) for r in rows]
+        codes = [fast._fast.verdict(r) for r in rows]
+        assert not [i for i, (c, t) in enumerate(zip(codes, truth)) if c >= 0 and (c == 1) != t]
+        assert [fast.is_valid(r) for r in rows] == truth
+        # some rows are free without a clearance and too close with one, by a self pair alone
+        closer = [r for r, t in zip(rows, truth) if not t and bare.is_valid(r)]
+        assert any(c.kind == "self" for r in closer for c in slow.check(r).contacts) or not closer
+        assert closer
+
+
+@needs_compiled
+@needs_corpus
 def test_forward_kinematics_equal_pybullet_links(cache):
     problem = load_problem(DEMOS / "TX90_R6_mobileBase/OMPL_RRT_Staubli_R6_mobileBase_two_columns.xml",
                            models=(MODELS,))

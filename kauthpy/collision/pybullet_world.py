@@ -117,7 +117,8 @@ class _Attached:
 class PybulletWorld:
     """Collision world of a loaded problem on its own pybullet DIRECT client (never a GUI).
 
-    touch: a pair collides when its distance is ≤ touch (metres); decompose: how robot links become
+    touch: a pair collides when its distance is ≤ touch (metres), every pair Kautham checks (a
+    robot's own links too: a clearance asks fresh queries of the moving pairs, `_clear`); decompose: how robot links become
     convex pieces ("parts", "hull" or "vhacd", see `HullCache`); cache_dir: where pieces are kept;
     tolerance: how much (metres, < 0.001) a piece of many vertices may be simplified by for speed,
     the verdicts staying those of the exact pieces (0: never simplify); solids: closed convex parts
@@ -796,7 +797,7 @@ class PybulletWorld:
         self._t_pass += (perf_counter() - t1 - self._t_pass) * HOT_DECAY
         seen, self._seen = self._seen, {}
         if not points:
-            return True
+            return self._clear()
         margin, touch, concave = self._margin, self.touch, self._concave
         pairs, deep = _sort_points(points, margin, touch, concave, seen, self._seen, self._deep)
         if deep is not None:
@@ -816,7 +817,43 @@ class PybulletWorld:
                         self._hot_rate += HOT_DECAY
                     self._remember(key)
                     return False
+        return self._clear()
+
+    def _clear(self) -> bool:
+        """With a clearance (touch > 0), no pair of moving bodies is within it: Bullet's detection
+        pass reports two robot links (or a held object and a link) only within their 1 mm margins,
+        obstacles having touch as their own margin, so those pairs get fresh queries at the limit."""
+        if self.touch <= 0.0:
+            return True
+        p, cid, exact = self._p, self._cid, self._exact_of
+        for a, b, la, lb in self._moving_pairs():
+            limit = self.touch - _margin_of(self._margin[a], la) - _margin_of(self._margin[b], lb)
+            for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
+                if pt[8] <= limit:
+                    if exact and not self._hit(a, b, la, lb, limit, pt[8]):
+                        break
+                    return False
         return True
+
+    def _moving_pairs(self) -> list[tuple[int, int, int, int]]:
+        """(body, body, pybullet link, pybullet link) of every pair of moving geometry Kautham checks:
+        each robot's self pairs, every two robots' links, each held object and the links but its holder."""
+        out = []
+        for rob in self._robots:
+            links = rob.model.links
+            rigid = set(rob.rigid)
+            out += [(rob.body, rob.body, rob.pyb(a), rob.pyb(b)) for a, b in self_pairs(rob.model)
+                    if (rob.pyb(a), rob.pyb(b)) not in rigid and (rob.pyb(b), rob.pyb(a)) not in rigid]
+            for other in self._robots[rob.index + 1:]:
+                out += [(rob.body, other.body, rob.pyb(a), other.pyb(b))
+                        for a in range(len(links)) for b in range(len(other.model.links))]
+        held = [att for att in self._attached.values() if att.body >= 0]
+        for n, att in enumerate(held):
+            for rob in self._robots:
+                out += [(att.body, rob.body, -1, rob.pyb(k)) for k in range(len(rob.model.links))
+                        if not (rob.index == att.robot and k == att.link)]
+            out += [(att.body, other.body, -1, -1) for other in held[n + 1:]]
+        return out
 
     def slice_table(self, base: Sequence[float], M, lo, hi) -> SliceTable | None:
         """Exact verdicts of the Conf rows base + M z, z in the box [lo, hi], when only one robot's
@@ -1061,8 +1098,9 @@ class PybulletWorld:
         self._batch_world()
 
     def _batch_world(self) -> "_BatchWorld | None":
-        if self._attached or self.batch_slots <= 1:
-            return None                            # an attached obstacle moves with a link: one at a time
+        if self._attached or self.batch_slots <= 1 or self.touch > 0.0:
+            return None                            # an attached obstacle moves with a link, a clearance
+                                                   # asks fresh queries (_clear): one at a time
         b = self._batch
         if b is None or b.slots != self.batch_slots:
             if b is not None:
@@ -1079,7 +1117,13 @@ class PybulletWorld:
         self._p.performCollisionDetection(physicsClientId=self._cid)
         self._seen = None                          # a pass is_valid did not record (see is_valid)
         closest: dict[tuple, Contact] = {}        # an obstacle link of several bodies is one pair
-        for c in self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always:
+        found = self._contacts(self._p.getContactPoints(physicsClientId=self._cid)) + self._always
+        if self.touch > 0.0:                       # moving pairs within a clearance (see _clear)
+            for a, b, la, lb in self._moving_pairs():
+                d = self._confirm(a, b, la, lb)
+                if d is not None:
+                    found.append(self._describe(a, b, la, lb, d))
+        for c in found:
             key = (c.kind, c.body, c.link, c.other, c.other_link)
             if key not in closest or c.distance < closest[key].distance:
                 closest[key] = c

@@ -52,6 +52,7 @@ BAR = HERE.parent                                   # problems/bar
 REPO = BAR.parent.parent                            # the repository root
 sys.path.insert(0, str(REPO))
 
+from kauthpy.collision.world import CollisionReport  # noqa: E402
 from kauthpy.model.problem import load_problem      # noqa: E402
 from kauthpy.model.se3 import axis_rotation, transform  # noqa: E402
 
@@ -328,7 +329,14 @@ class Scene:
         self.worlds[2].set_obstacle_pose(name, np.array([20.0, 20.0, 0.0, 0.0, 0.0, 0.0, 1.0]))
 
     def check(self, conf, level: int = 0):
-        return self.worlds[level].check(conf)
+        """The verdict at a level: 0 touching; 1 and 2 the clearance (2 mm, 2 cm) from the scene and
+        what the hands hold, which the robot's own links need not keep from each other (a mount and
+        its upper arm sit closer than 2 mm by design)."""
+        report = self.worlds[level].check(conf)
+        if level == 0:
+            return report
+        kept = tuple(c for c in report.contacts if c.kind not in ("self", "robot-robot"))
+        return CollisionReport(not kept, kept)
 
     def raw_row(self, loc: str, joints: np.ndarray) -> np.ndarray:
         x, y, yaw = LOCATIONS[loc]
