@@ -140,3 +140,14 @@ def test_missing_upstream_files_are_named():
 def test_unsupported_planner_is_refused_with_alternatives():
     r = run("plan", SHARED / "Cube-sPassage_R2" / "OMPL_pRRT_bigcube-s-passage_R2.xml")
     assert r.returncode == 2 and "omplpRRT" in r.stderr and "omplRRTConnect" in r.stderr
+
+
+def test_a_reader_that_goes_away_ends_the_run_quietly(tmp_path):
+    """`kauthpy plan ... --json | head -c 1`: a closed pipe is no internal error (exit 141, as a shell's)."""
+    proc = subprocess.Popen([sys.executable, "-m", "kauthpy.cli.main", "plan", str(EXAMPLE), "--seed", "3",
+                             "-o", str(tmp_path / "p.xml"), "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    proc.stdout.close()                       # gone before kauthpy prints anything
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 141, err
+    assert "internal error" not in err and "Traceback" not in err
