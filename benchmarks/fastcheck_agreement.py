@@ -1,6 +1,6 @@
 """The compiled checker against pybullet alone: agreement on every decided row, and the speed-up.
 
-    python benchmarks/fastcheck_agreement.py [--states N] [--no-docs] [PROBLEM ...]
+    python benchmarks/fastcheck_agreement.py [--states N] [--touch T] [--no-docs] [PROBLEM ...]
 
 For every problem of Kautham's corpus (../shared; or the ones named, relative to OMPL_geo_demos/)
 whose world the compiled checker serves: N random Conf rows from the problem's control set, and
@@ -8,6 +8,7 @@ rows on both sides of the pybullet world's own free/colliding boundary (bisected
 segment between a free and a colliding random control vector: the hardest rows there are).  Each
 row is decided by `CompiledChecker.verdict` and by a `PybulletWorld(compiled=False)`.  A row the
 compiled checker decides must get pybullet's verdict; "undecided" rows go to pybullet in the world.
+--touch T compares the two at a clearance of T metres (both worlds built with touch=T).
 Writes the section "## Compiled collision checker" of docs/benchmarks.md (only that section).
 """
 
@@ -53,13 +54,13 @@ def boundary_rows(problem, world, rng, pairs: int) -> list[np.ndarray]:
     return out
 
 
-def measure(name: str, states: int) -> dict | None:
+def measure(name: str, states: int, touch: float = 0.0) -> dict | None:
     """Agreement and per-row times of one problem, or None when the compiled checker is not used."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         problem = load_problem(DEMOS / name)
-    fast = PybulletWorld(problem)
-    slow = PybulletWorld(problem, compiled=False)
+    fast = PybulletWorld(problem, touch=touch)
+    slow = PybulletWorld(problem, touch=touch, compiled=False)
     try:
         checker = fast._fast
         if checker is None:
@@ -104,6 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("problems", nargs="*", help="problem files relative to OMPL_geo_demos/ (default: all)")
     ap.add_argument("--states", type=int, default=400, help="random rows per problem (default 400)")
+    ap.add_argument("--touch", type=float, default=0.0, help="the clearance of both worlds, metres (default 0)")
     ap.add_argument("--no-docs", action="store_true", help="print only; leave docs/benchmarks.md alone")
     args = ap.parse_args(argv)
     if not DEMOS.is_dir():
@@ -121,7 +123,7 @@ def main(argv: list[str] | None = None) -> int:
              "|---|---|---|---|---|---|---|---|"]
     total_wrong = 0
     for name in names:
-        got = measure(name, args.states)
+        got = measure(name, args.states, args.touch)
         if got is None:
             lines.append(f"| {name} | — | — | — | compiled checker not used (an attached obstacle) | — | — | — |")
             continue
