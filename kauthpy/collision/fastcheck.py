@@ -151,7 +151,9 @@ class CompiledChecker:
                 pairs += [(i, j) for i in ours for j in theirs]
         c.set_pairs(np.array(pairs, np.int32).reshape(-1))
         self.set_triangles(triangles)
-        self.verdict = c.verdict               # the hot path: the C method itself, no Python frame
+        # verdict(row): 1 free, 0 colliding, -1 undecided for a Conf row (a list of floats); the hot
+        # path, so the C method itself, without a Python frame around it
+        self.verdict = c.verdict
 
     def set_triangles(self, triangles: np.ndarray) -> None:
         """Replace the obstacles' triangles ((t, 3, 3), world frame)."""
@@ -160,10 +162,6 @@ class CompiledChecker:
     def set_layout(self, robot: int, se3: bool, start: int) -> None:
         """Where robot's numbers start in a Conf row, and whether its base pose is among them."""
         self._c.set_layout(int(robot), int(bool(se3)), int(start))
-
-    def verdict(self, row: list) -> int:
-        """1 free, 0 colliding, -1 undecided for a Conf row (a list of floats)."""
-        return self._c.verdict(row)
 
     def verdicts(self, rows: np.ndarray, first_only: bool = False) -> bytes:
         """Codes of an (m, d) float array of Conf rows: 0 colliding, 1 free, 2 undecided; with
