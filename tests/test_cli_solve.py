@@ -177,12 +177,13 @@ def test_the_package_list_names_every_subpackage():
 
 
 def test_builtins_load_from_a_real_non_editable_install(tmp_path):
-    """pip install --no-deps --target DIR from a copy of the repository; load all six built-ins from DIR."""
+    """pip install --no-deps --target DIR from a copy of the repository; load all six built-ins from DIR
+    (and, where a C compiler is, the compiled collision checker was built into it)."""
     src = tmp_path / "src"
     src.mkdir()
-    for name in ("pyproject.toml", "README.md"):
+    for name in ("pyproject.toml", "README.md", "setup.py"):
         shutil.copy(ROOT / name, src / name)
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.so")   # the extension must be built by pip
     shutil.copytree(ROOT / "kauthpy", src / "kauthpy", ignore=ignore)
     shutil.copytree(ROOT / "actions", src / "actions", ignore=ignore)
     target = tmp_path / "site"
@@ -192,6 +193,8 @@ def test_builtins_load_from_a_real_non_editable_install(tmp_path):
         pytest.skip("pip cannot get setuptools>=68 for the isolated build here")
     assert r.returncode == 0, r.stderr[-2000:]
     assert (target / "kauthpy" / "builtin_actions" / "MOVE.py").is_file()
+    if shutil.which("cc") or shutil.which("gcc"):
+        assert list((target / "kauthpy" / "collision").glob("_fastcheck*")), "the C extension was not built"
     code = ("import sys; sys.path.insert(0, sys.argv[1]); import kauthpy.tamp.actions as a; r = a.load_actions([]); "
             "print(a.builtin_dir()); print(' '.join(sorted(p.file.name for p in r.plugins))); print(len(r.errors))")
     out = subprocess.run([sys.executable, "-I", "-c", code, str(target)], capture_output=True, text=True,
