@@ -164,6 +164,8 @@ class PybulletWorld:
         self._local: dict[str, list] = {}                 # obstacle -> per link: triangles in its frame
         self._prepared: dict = {}                         # robot / ("held", obstacle) -> prepared pieces
         self._use_compiled = False                        # the compiled checker was asked for and built
+        self._moving: list | None = None                  # _moving_pairs, until an attach or detach
+        self._edge: tuple | None = None                   # the edge whose last checked row _now is
         self.undecided = 0                                # rows the compiled checker left to pybullet
         # Measured on the planners' own edge checks (docs/benchmarks.md, "Motion planning"): one pass
         # over 4 copies decides an edge's interior states 20-50 % faster than 4 single checks for
@@ -359,7 +361,7 @@ class PybulletWorld:
         """Where each robot's numbers sit in a Conf row under the problem's current robot control set."""
         controls = self.problem.robot_controls
         states = ([(r.home.tolist(), [0.0] * r.model.dof) for r in self._robots] if self._controls is None
-                  else self._split(self._now))
+                  else self._split(self._row_now()))
         start, now = 0, []
         for rob, se3, (pose, joints) in zip(self._robots, controls.se3, states):
             rob.se3, rob.start = bool(se3), start
@@ -472,7 +474,7 @@ class PybulletWorld:
         self._apply(self._values(row))
 
     def _apply(self, values: list) -> None:
-        self._now = values
+        self._now, self._edge = values, None
         self._stale = False
         p, cid = self._p, self._cid
         for body, se3, s, joints, columns in self._plan:
@@ -642,6 +644,7 @@ class PybulletWorld:
         self._attached[obstacle] = att
         self._hot.clear()
         self._seen = None
+        self._moving = None
         if self._use_compiled:
             self._fast = self._compiled()
 
@@ -674,6 +677,7 @@ class PybulletWorld:
                 p.setCollisionFilterGroupMask(static, -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
         self._seen = None
+        self._moving = None
         if self._use_compiled:
             self._fast = self._compiled()
 
@@ -747,7 +751,7 @@ class PybulletWorld:
                 self._refresh()
             verdict = self._fast.verdict(values)
             if verdict >= 0:
-                self._now, self._stale = values, True
+                self._now, self._edge, self._stale = values, None, True
                 return verdict == 1
             self.undecided += 1
         return self._decide(values)
@@ -761,7 +765,7 @@ class PybulletWorld:
             self._refresh()
         codes = self._fast.verdicts(rows, first_only)
         if codes:
-            self._now, self._stale = rows[len(codes) - 1].tolist(), True
+            self._now, self._edge, self._stale = rows[len(codes) - 1].tolist(), None, True
         return codes
 
     def _decide(self, values: list) -> bool:
@@ -835,15 +839,22 @@ class PybulletWorld:
                     return False
         return True
 
+    def _self_pairs(self, rob: _Robot) -> list[tuple[int, int]]:
+        """The Kautham link pairs (a < b) of a robot checked at every state: Kautham's, less the
+        rigidly joined ones decided once at build time (rob.rigid)."""
+        rigid = [tuple(sorted((rob.link_of[x], rob.link_of[y]))) for x, y in rob.rigid]
+        return self_pairs(rob.model, rigid)
+
     def _moving_pairs(self) -> list[tuple[int, int, int, int]]:
         """(body, body, pybullet link, pybullet link) of every pair of moving geometry Kautham checks:
-        each robot's self pairs, every two robots' links, each held object and the links but its holder."""
+        each robot's self pairs, every two robots' links, each held object and the links but its holder
+        (kept until an obstacle is attached or detached)."""
+        if self._moving is not None:
+            return self._moving
         out = []
         for rob in self._robots:
             links = rob.model.links
-            rigid = set(rob.rigid)
-            out += [(rob.body, rob.body, rob.pyb(a), rob.pyb(b)) for a, b in self_pairs(rob.model)
-                    if (rob.pyb(a), rob.pyb(b)) not in rigid and (rob.pyb(b), rob.pyb(a)) not in rigid]
+            out += [(rob.body, rob.body, rob.pyb(a), rob.pyb(b)) for a, b in self._self_pairs(rob)]
             for other in self._robots[rob.index + 1:]:
                 out += [(rob.body, other.body, rob.pyb(a), other.pyb(b))
                         for a in range(len(links)) for b in range(len(other.model.links))]
@@ -853,6 +864,7 @@ class PybulletWorld:
                 out += [(att.body, rob.body, -1, rob.pyb(k)) for k in range(len(rob.model.links))
                         if not (rob.index == att.robot and k == att.link)]
             out += [(att.body, other.body, -1, -1) for other in held[n + 1:]]
+        self._moving = out
         return out
 
     def slice_table(self, base: Sequence[float], M, lo, hi) -> SliceTable | None:
@@ -931,8 +943,6 @@ class PybulletWorld:
             links = rob.model.links
             if rob.index not in prepared:
                 prepared[rob.index] = [prepare(self._hulls.pieces(link, exact=True)) for link in links]
-            rigid = [(a, b) for b in range(2, len(links)) for a in range(b - 1)
-                     if links[b].parent != a and _rigid(links, a, b)]
             held = []
             for att in self._attached.values():
                 ob = self._obstacles[att.obstacle]
@@ -941,7 +951,7 @@ class PybulletWorld:
                     if key not in prepared:
                         prepared[key] = prepare(self._hulls.pieces(ob.model.links[0], exact=True))
                     held.append(Held(att.link, att.relative, prepared[key]))
-            specs.append(RobotSpec(rob.model, rob.home, prepared[rob.index], self_pairs(rob.model, rigid), held))
+            specs.append(RobotSpec(rob.model, rob.home, prepared[rob.index], self._self_pairs(rob), held))
         fast = CompiledChecker(specs, self._triangles(), self.touch)
         for rob in self._robots:
             fast.set_layout(rob.index, rob.se3, rob.start)
@@ -950,8 +960,18 @@ class PybulletWorld:
 
     def _flush(self) -> None:
         """Bring pybullet to the last row checked (the compiled checker does not move it)."""
-        if self._stale and self._now:
-            self._apply(self._now)
+        if self._stale:
+            row = self._row_now()
+            if row:
+                self._apply(row)
+
+    def _row_now(self) -> list:
+        """The last Conf row checked (the row of an edge the compiled checker walked is computed
+        only when asked for)."""
+        if self._edge is not None:
+            row_between, *args = self._edge
+            self._now, self._edge = row_between(*args), None
+        return self._now
 
     def _remember(self, key: tuple) -> None:
         hot = self._hot
@@ -1025,18 +1045,9 @@ class PybulletWorld:
             return 0
         codes = self._fast_codes(arr, first_only=True)
         if codes is not None:
-            if 2 not in codes:
-                self.checks += len(codes)
-                return codes.find(0)
-            for i, code in enumerate(codes):
-                if code == 2:
-                    self.undecided += 1
-                    code = self._decide(arr[i].tolist())
-                if not code:
-                    self.checks += i + 1
-                    return i
-            self.checks += len(codes)
-            return -1
+            i = self._first_bad(codes, lambda k: arr[k].tolist())
+            self.checks += len(codes) if i < 0 else i + 1
+            return i
         values = arr.tolist()
         batch = self._batch_world()
         if batch is None:
@@ -1067,27 +1078,34 @@ class PybulletWorld:
             return None                            # first_invalid gives the clear error
         if not self._fresh:
             self._refresh()
-        codes = self._fast.between(a, b, ts, cols, lo, hi, quats, qeps)
+        fast = self._fast
+        codes = fast.between(a, b, ts, cols, lo, hi, quats, qeps)
         checked = len(codes) - (codes[-1:] == b"\x03")
         self.checks += checked
         if checked:
-            self._now, self._stale = self._fast.row_between(a, b, float(ts[checked - 1]), quats, qeps), True
-        if 2 in codes:
-            for i, code in enumerate(codes):
-                if code == 2:
-                    self.undecided += 1
-                    code = self._decide(self._fast.row_between(a, b, float(ts[i]), quats, qeps))
-                if code != 1:
-                    return i
-            return -1
-        return len(codes) - 1 if codes and codes[-1] in (0, 3) else -1
+            self._edge, self._stale = (fast.row_between, a, b, float(ts[checked - 1]), quats, qeps), True
+        return self._first_bad(codes, lambda k: fast.row_between(a, b, float(ts[k]), quats, qeps))
+
+    def _first_bad(self, codes: bytes, row) -> int:
+        """Index of the first code not free (1) once pybullet has decided the undecided ones (2), or
+        -1; row(k) is the Conf row of code k."""
+        for k in range(len(codes) - len(codes.lstrip(b"\x01")), len(codes)):
+            code = codes[k]
+            if code == 1:
+                continue
+            if code != 2:
+                return k
+            self.undecided += 1
+            if not self._decide(row(k)):
+                return k
+        return -1
 
     @contextmanager
     def pybullet_only(self):
         """Inside the block every verdict is pybullet's own, the compiled checker aside (the
         independent re-validation of a path: a second implementation of every check)."""
-        fast, self._fast = self._fast, None
         self._flush()
+        fast, self._fast = self._fast, None
         try:
             yield self
         finally:

@@ -383,6 +383,14 @@ def _fractions(nd: int) -> list[float]:
     return [k / nd for k in bisection_order(nd)]
 
 
+@lru_cache(maxsize=4096)
+def _fraction_array(nd: int) -> np.ndarray:
+    """_fractions(nd) as a read-only float array (what first_invalid_between takes)."""
+    arr = np.array(_fractions(nd))
+    arr.flags.writeable = False
+    return arr
+
+
 # ----------------------------------------------------------------------------------------------
 # resolution
 
@@ -604,11 +612,9 @@ class MotionChecker:
                         np.ascontiguousarray(layout.lin_hi, dtype=float),
                         np.ascontiguousarray(layout.quat_idx, dtype=np.int32).reshape(-1),
                         MAX_QUATERNION_NORM_ERROR)
-        self._ts: dict[int, np.ndarray] = {}       # nd -> the fractions as an array
         self.leaf_lengths = np.asarray(leaf_lengths, dtype=float)
         self._lengths_py = self.leaf_lengths.tolist()
         self.counter = counter
-        self._orders: dict[int, list[float]] = {}  # nd -> check fractions in OMPL's order
         self.table = None                          # a RowTable (native.row_table) deciding first
 
     def use_table(self, table) -> None:
@@ -699,10 +705,7 @@ class MotionChecker:
 
     def fractions(self, nd: int) -> list[float]:
         """The fractions of an edge's interior states of nd segments, in OMPL's bisection order."""
-        ts = self._orders.get(nd)
-        if ts is None:
-            ts = self._orders[nd] = _fractions(nd)
-        return ts
+        return _fractions(nd)
 
     def interior_valid(self, al: list, bl: list, nd: int) -> bool:
         """The interior states of an edge of nd segments (rows as lists), in OMPL's bisection order."""
@@ -710,10 +713,7 @@ class MotionChecker:
             return True
         ts = self.fractions(nd)
         if self.between is not None and self.table is None:
-            arr = self._ts.get(nd)
-            if arr is None:
-                arr = self._ts[nd] = np.array(ts)
-            bad = self.between(al, bl, arr, *self._bounds)
+            bad = self.between(al, bl, _fraction_array(nd), *self._bounds)
             if bad is not None:
                 self.counter.calls += len(ts) if bad < 0 else bad + 1
                 return bad < 0
