@@ -273,7 +273,7 @@ def section(main: dict, others: list[dict], command: str, n: int, repeat: int) -
     for name in names:
         lines.append(f"| {name} | {main['rates'][(name, 'random')]:,.0f} | {main['rates'][(name, 'edges')]:,.0f} |")
     lines += ["", f"Collision-free share: random {main['free']['random']:.0%}, edges {main['free']['edges']:.0%}.",
-              "", "`kauthpy` is the planners' check: the compiled checker (kauthpy/collision/_fastcheck.c: "
+              "", "`kauthpy` is the planners' check: the compiled checker (kauthpy/collision/csrc/: "
               "forward kinematics, bounding spheres, an AABB tree of the obstacle triangles and GJK on the "
               "exact convex pieces, one C call a row) decides every row but those within its band of "
               f"touching, which go to the pybullet world ({main['undecided']:.2%} of the rows here); "

@@ -114,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
     names = args.problems or corpus()
     lines = [HEADING, "",
              f"Machine: {machine()}. Command: `{command_line('fastcheck_agreement.py', argv)}`.", "",
-             "Every row decided by the compiled checker (kauthpy/collision/_fastcheck.c) against the "
+             "Every row decided by the compiled checker (kauthpy/collision/csrc/) against the "
              "pybullet world alone (`PybulletWorld(compiled=False)`), on random rows and on rows bisected "
              "to the pybullet world's own free/colliding boundary; an undecided row (within the band "
              "of touching) is the pybullet world's to decide. Times are per row, this process alone.", "",

@@ -72,7 +72,7 @@ NOTES = [
     "counterpart in the wheel, e.g. LazyRRT). Validated: solved runs whose final path passed "
     "kauthpy.motion.validate at the planner's resolution.",
     "Where the time goes: a collision check is one call into the compiled checker (forward "
-    "kinematics, bounding volumes and GJK on the exact pieces, kauthpy/collision/_fastcheck.c: about "
+    "kinematics, bounding volumes and GJK on the exact pieces, kauthpy/collision/csrc/: about "
     "1-2 µs a row along the UR5's edges, 4 µs on random UR5 rows, 13 µs on the TX90's; pybullet "
     "decides the few rows within 1e-4 m of touching), plus the motion checker's Python per edge "
     "(interpolating the edge's rows, bounds) and OMPL's C++ with nanobind's calls into Python "

@@ -1,4 +1,4 @@
-"""The compiled collision checker (kauthpy/collision/_fastcheck.c) against the pybullet world alone.
+"""The compiled collision checker (kauthpy/collision/csrc/) against the pybullet world alone.
 
 A row the compiled checker decides must get the pybullet world's verdict; the rows it leaves
 undecided (within its band of touching) are pybullet's, so a world with it gives every verdict a
