@@ -172,7 +172,7 @@ def test_corpus_random_walks(name, hot_pairs, cache):
 
 
 def _cp(a, b, la, lb, on_a, on_b, distance):
-    """A getContactPoints tuple (the fields _sort_points reads)."""
+    """A getContactPoints tuple (the fields sort_points reads)."""
     return (0, a, b, la, lb, on_a, on_b, (0.0, 0.0, 1.0), distance)
 
 
@@ -180,7 +180,7 @@ def test_only_new_deep_points_on_obstacles_decide_alone():
     """A deep point on an obstacle pair decides when its obstacle-side position is new since the last
     pass; a repeated position (a possibly stale manifold point), an unknown last pass, or a pair of two
     moving bodies sends the pair to a fresh query instead."""
-    from kauthpy.collision.pybullet_world import TRUST, _sort_points
+    from kauthpy.collision.contacts import TRUST, sort_points
 
     margin = {1: 0.001, 2: 0.0, 3: 0.001}
     concave = {2}
@@ -188,15 +188,15 @@ def test_only_new_deep_points_on_obstacles_decide_alone():
     key = (1, 2, 0, -1, -0.001)
     pt = _cp(1, 2, 0, -1, (0.1, 0.0, 0.0), (0.1, 0.0, 0.01), deep)
     record: dict = {}
-    pairs, found = _sort_points([pt], margin, 0.0, concave, {}, record)
+    pairs, found = sort_points([pt], margin, 0.0, concave, {}, record)
     assert found == key and record == {key: {(0.1, 0.0, 0.01)}}
-    pairs, found = _sort_points([pt], margin, 0.0, concave, record, {})      # the same point again
+    pairs, found = sort_points([pt], margin, 0.0, concave, record, {})      # the same point again
     assert found is None and key in pairs
-    pairs, found = _sort_points([pt], margin, 0.0, concave, None, {})        # last pass unknown
+    pairs, found = sort_points([pt], margin, 0.0, concave, None, {})        # last pass unknown
     assert found is None and key in pairs
     shallow = _cp(1, 2, 0, -1, (0.1, 0.0, 0.0), (0.2, 0.0, 0.0), -0.001 - TRUST / 2)
-    pairs, found = _sort_points([shallow], margin, 0.0, concave, {}, {})
+    pairs, found = sort_points([shallow], margin, 0.0, concave, {}, {})
     assert found is None and key in pairs
     robots = _cp(1, 3, 0, 0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.1), deep - 0.001)  # two moving bodies
-    pairs, found = _sort_points([robots], margin, 0.0, concave, {}, {})
+    pairs, found = sort_points([robots], margin, 0.0, concave, {}, {})
     assert found is None and (1, 3, 0, 0, -0.002) in pairs

@@ -6,7 +6,7 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
   with collision margin 0 (or `touch` if positive), so a body inside a closed obstacle mesh,
   touching no triangle, is not a collision, as with Kautham's FCL mesh-mesh test; a big closed
   convex part of the mesh is a convex body of its own instead, with its triangles kept aside for
-  the contacts that could be a piece inside it (`_link_bodies`, `_Certainty`);
+  the contacts that could be a piece inside it (`_link_bodies`, `contacts.Certainty`);
 * every robot is one pybullet multibody built from kauthpy's own kinematics (Kautham link order and
   joint origins, zero inertial offsets, so pybullet's link frames are the URDF link frames); each
   link is a compound of convex pieces (`hulls.py`) with Bullet's fixed 1 mm margin (MARGIN), which
@@ -24,7 +24,7 @@ Layout (each choice measured against Kautham's verdicts; see docs/benchmarks.md,
 * link pairs Kautham checks but no joint can move apart are decided once, at build time;
 * `is_valid_batch` / `first_invalid` (the motion checker's edge test) decide `batch_slots` states
   per detection pass on a second DIRECT client that holds the obstacles and that many copies of
-  every robot, each copy in a collision group of its own slot (`_BatchWorld`), with is_valid's rule
+  every robot, each copy in a collision group of its own slot (`batch_world.py`), with is_valid's rule
   for every state: the same verdicts, fewer pybullet calls per state for light robots;
 * in front of all this, when the package was built with its C extension, the compiled checker
   (`fastcheck.py`) decides each row in one C call on the same exact geometry and rules, held
@@ -50,23 +50,21 @@ from ..errors import ControlError, KauthpyError, ModelError, QueryError
 from ..model.problem import Problem
 from ..model.robot import RobotModel
 from ..model.se3 import matrix_to_quat, pose_to_matrix, quat_to_matrix, transform
+from .batch_world import BatchWorld
+from .bullet import quiet_pybullet
+from .contacts import (BREAKING, MARGIN, STATIC_GROUP, STATIC_MASK, TRUST, Certainty, margin_of, per_link,
+                       sort_points)
 from .cspace import SliceTable, band, build_table, slice_polytopes
 from .fastcheck import CompiledChecker, Held, RobotSpec, prepare, self_pairs
 from .fastcheck import available as compiled_available
 from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
 from .world import CollisionReport, Contact
-from .bullet import quiet_pybullet
 
-MARGIN = 0.001      # Bullet's margin around convex pieces (pybullet cannot change it on multibody links)
-BREAKING = 1e-5     # contactBreakingThreshold: contacts reported, and AABB padding, beyond the margins
 HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
 HOT_DECAY = 1 / 16  # weight of the newest check in the hot pairs' running hit rate and timings
-TRUST = 1e-4        # a new point this far past the contact limit on an obstacle pair decides alone
 BATCH_SLOTS = 4     # states one detection pass of is_valid_batch decides (copies of every robot)
 BATCH_MAX_LINKS = 12  # batch passes only pay off for light robots (see PybulletWorld.batch_slots)
 TABLES_KEPT = 8     # slice tables a world keeps (one per obstacle placement and slice), oldest dropped
-_PARK = 1.0e4       # where unused copies wait, far from everything and from each other
-_STATIC_GROUP, _STATIC_MASK = 2, -1 ^ 2   # Bullet's filter of static bodies (StaticFilter)
 
 
 @dataclass
@@ -85,7 +83,7 @@ class _Robot:
     columns: list[int] = field(default_factory=list)   # positions of the movable joints in the row
     rigid: list[tuple[int, int]] = field(default_factory=list)   # pybullet link pairs decided at build
     margin: float | tuple = MARGIN  # MARGIN less how much its pieces were simplified (see hulls._simplify):
-                                    # one number, or one per pybullet link index + 1 (see _margin_of)
+                                    # one number, or one per pybullet link index + 1 (see margin_of)
     exact: int = -1                 # a copy on its exact hulls, outside every detection pass (-1: none)
 
     def pyb(self, k: int) -> int:
@@ -141,7 +139,7 @@ class PybulletWorld:
         self._hulls = HullCache(cache_dir, decompose, tolerance)
         self._solids = bool(solids)
         self._owner: dict[int, tuple[str, object]] = {}   # body → ("robot"|"obstacle"|"attached", record)
-        self._margin: dict[int, float | tuple] = {}      # body -> margin (see _margin_of)
+        self._margin: dict[int, float | tuple] = {}      # body -> margin (see margin_of)
         self._dev: dict[int, float | tuple] = {}         # robot body -> how much its pieces were simplified
         self._exact_of: dict[int, int] = {}              # robot -> copy on exact hulls; solid part -> twin
         self._exact_row: list | None = None              # the Conf row the exact copies are at
@@ -149,14 +147,14 @@ class PybulletWorld:
         self._solid: set[int] = set()                    # static bodies of closed convex obstacle parts
         self._wmin: dict[int, float | tuple] = {}        # robot / held body -> thinnest piece (per link)
         self._concave: set[int] = set()                   # static triangle-mesh bodies
-        self._rules = _Certainty(self._dev, self._solid, self._wmin, self._margin)
+        self._rules = Certainty(self._dev, self._solid, self._wmin, self._margin)
         self._obstacles: dict[str, _Obstacle] = {}
         self._robots: list[_Robot] = []
         self._attached: dict[str, _Attached] = {}
         self._hot: list[tuple] = []                       # (a, b, link a, link b, limit), newest first
         self._seen: dict | None = None                    # obstacle-pair points of the last detection pass
         self._always: list[Contact] = []                  # rigidly joined link pairs touching for good
-        self._batch: _BatchWorld | None = None            # the second client of is_valid_batch
+        self._batch: BatchWorld | None = None            # the second client of is_valid_batch
         self._tables: dict[tuple, SliceTable | None] = {}  # slice_table's answers
         self._fast: CompiledChecker | None = None         # compiled verdicts (fastcheck.py), or None
         self._stale = False                               # pybullet is not at the row _now yet
@@ -230,7 +228,7 @@ class PybulletWorld:
         than on its triangles (1.8x for the TX90 among its columns).  Kautham tests triangles, so a piece
         wholly inside such a part does not touch it: with twins, each solid gets a copy of its own
         triangles outside every detection pass (twin), which decides when a piece may be inside
-        (see _Certainty).  The other parts stay one concave triangle mesh (twin -1).
+        (see Certainty).  The other parts stay one concave triangle mesh (twin -1).
         """
         mesh = link_trimesh(link)
         if mesh is None:
@@ -300,7 +298,7 @@ class PybulletWorld:
             # grows it back by taking that much off the margin it subtracts, and the pairs that are
             # then within the deviations of touching are decided on a copy built on exact hulls
             dev = [self._hulls.deviation(links[rob.link_of[j]]) for j in range(-1, len(links) - 1)]
-            rob.margin = _per_link([MARGIN - d for d in dev])
+            rob.margin = per_link([MARGIN - d for d in dev])
             if max(dev) > 0:
                 rob.exact, exact_index = self._robot_body(body, self._cid, exact=True)
                 if exact_index != index_of:
@@ -309,10 +307,10 @@ class PybulletWorld:
                 for link in range(-1, len(links) - 1):
                     p.setCollisionFilterGroupMask(rob.exact, link, 0, 0, physicsClientId=self._cid)
                 self._exact_of[bid] = rob.exact
-                self._dev[bid] = _per_link(dev)
+                self._dev[bid] = per_link(dev)
                 # a deep point is on an obstacle pair: only the robot side was simplified
                 self._deep = max(self._deep, TRUST + max(dev))
-            self._wmin[bid] = _per_link([self._hulls.min_width(links[rob.link_of[j]])
+            self._wmin[bid] = per_link([self._hulls.min_width(links[rob.link_of[j]])
                                          for j in range(-1, len(links) - 1)])
             self._robots.append(rob)
             self._owner[bid] = ("robot", rob)
@@ -674,7 +672,7 @@ class PybulletWorld:
         if ob.bodies and ob.bodies[0]:
             self._place_obstacle(ob)
             for static in ob.bodies[0]:
-                p.setCollisionFilterGroupMask(static, -1, _STATIC_GROUP, _STATIC_MASK, physicsClientId=cid)
+                p.setCollisionFilterGroupMask(static, -1, STATIC_GROUP, STATIC_MASK, physicsClientId=cid)
         self._hot.clear()
         self._seen = None
         self._moving = None
@@ -703,7 +701,7 @@ class PybulletWorld:
         return d + self.touch - limit if d <= limit else None
 
     def _exact_margin(self, body: int, link: int) -> float:
-        return MARGIN if body in self._dev else _margin_of(self._margin[body], link)
+        return MARGIN if body in self._dev else margin_of(self._margin[body], link)
 
     def _hit(self, a: int, b: int, la: int, lb: int, limit: float, d: float) -> bool:
         """Does a pair a fresh query put at d <= limit (on simplified pieces) touch on exact hulls?
@@ -803,7 +801,7 @@ class PybulletWorld:
         if not points:
             return self._clear()
         margin, touch, concave = self._margin, self.touch, self._concave
-        pairs, deep = _sort_points(points, margin, touch, concave, seen, self._seen, self._deep)
+        pairs, deep = sort_points(points, margin, touch, concave, seen, self._seen, self._deep)
         if deep is not None:
             if not cleared and deep in hot:
                 self._hot_rate += HOT_DECAY
@@ -831,7 +829,7 @@ class PybulletWorld:
             return True
         p, cid, exact = self._p, self._cid, self._exact_of
         for a, b, la, lb in self._moving_pairs():
-            limit = self.touch - _margin_of(self._margin[a], la) - _margin_of(self._margin[b], lb)
+            limit = self.touch - margin_of(self._margin[a], la) - margin_of(self._margin[b], lb)
             for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid):
                 if pt[8] <= limit:
                     if exact and not self._hit(a, b, la, lb, limit, pt[8]):
@@ -997,7 +995,7 @@ class PybulletWorld:
 
         The compiled checker decides them in one call, pybullet the rows it leaves undecided; without
         it, `batch_slots` at a time by one detection pass over copies of the robots in a second
-        pybullet client (see `_BatchWorld`), or row by row with `is_valid` (an attached obstacle,
+        pybullet client (see `BatchWorld`), or row by row with `is_valid` (an attached obstacle,
         batch_slots <= 1).
         """
         arr = self._batch_rows(rows)
@@ -1115,7 +1113,7 @@ class PybulletWorld:
         """Build the batch client now (otherwise the first is_valid_batch / first_invalid builds it)."""
         self._batch_world()
 
-    def _batch_world(self) -> "_BatchWorld | None":
+    def _batch_world(self) -> "BatchWorld | None":
         if self._attached or self.batch_slots <= 1 or self.touch > 0.0:
             return None                            # an attached obstacle moves with a link, a clearance
                                                    # asks fresh queries (_clear): one at a time
@@ -1124,7 +1122,7 @@ class PybulletWorld:
             if b is not None:
                 b.close()
                 self._batch = None
-            b = self._batch = _BatchWorld(self, self.batch_slots)
+            b = self._batch = BatchWorld(self, self.batch_slots)
         if b.controls is not self._controls:
             b.layout()
         return b
@@ -1177,272 +1175,6 @@ class PybulletWorld:
             return ob.name, ob.model.links[0].name
         ob, index = rec
         return ob.name, ob.model.links[index].name
-
-
-class _BatchWorld:
-    """A second DIRECT client holding the obstacles and `slots` copies of every robot.
-
-    Copy k of every robot is in collision group 1 << (k + 2) with mask group | static, so copies of
-    different slots never meet, while each slot sees the obstacles, its own robots' self pairs (with
-    the same pair filters as the main world) and its robot-robot pairs: one detection pass decides
-    `slots` states.  Every state is decided with `is_valid`'s rule (every pair reported past the limit,
-    and every obstacle pair, gets a fresh getClosestPoints on that slot's copies), so its verdict is
-    the same.  A slot not used by a pass is parked far away at the last state it proved collision-free.
-    """
-
-    def __init__(self, world: PybulletWorld, slots: int):
-        p = self._p = world._p
-        self.world = world
-        self.slots = int(slots)
-        self.cid = p.connect(p.DIRECT)
-        if self.cid < 0:
-            raise KauthpyError("pybullet could not start a second DIRECT client")
-        self.margin: dict[int, float | tuple] = {}
-        self.dev: dict[int, float | tuple] = {}    # robot copy -> how much its pieces were simplified
-        self.wmin: dict[int, float | tuple] = {}   # robot copy -> thinnest piece per link
-        self.solid: set[int] = set()               # copies of closed convex obstacle parts
-        self.rules = _Certainty(self.dev, self.solid, self.wmin, self.margin)
-        self.concave: set[int] = set()
-        self.obstacles: dict[str, list[int]] = {}
-        self.slot_of: dict[int, int] = {}
-        self.bodies: list[list[int]] = []          # slot -> body of each robot
-        self.controls = None
-        try:
-            self._build()
-        except BaseException:
-            self.close()
-            raise
-
-    def _build(self) -> None:
-        p, cid, w = self._p, self.cid, self.world
-        p.setPhysicsEngineParameter(contactBreakingThreshold=max(BREAKING, w.touch + BREAKING), physicsClientId=cid)
-        margin = max(0.0, w.touch)
-        for name, ob in w._obstacles.items():
-            copies = []
-            if ob.bodies:
-                frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
-                for link, frame in zip(ob.model.links, frames):
-                    bids = []
-                    for bid, solid, _ in w._link_bodies(link, f"{name}/{link.name}", frame, cid, False):
-                        self.margin[bid] = margin
-                        (self.solid if solid else self.concave).add(bid)
-                        bids.append(bid)
-                    copies.append(bids)
-            self.obstacles[name] = copies
-        shapes = [[w._convex_shape(link, f"{rob.name}/{link.name}", cid) for link in rob.model.links]
-                  for rob in w._robots]
-        for k in range(self.slots):
-            group = 1 << (k + 2)
-            row = []
-            for rob, body, sh in zip(w._robots, w.problem.robots, shapes):
-                bid, index_of = w._robot_body(body, cid, sh)
-                if index_of != rob.index_of:
-                    raise ModelError(f"pybullet numbered the links of a copy of robot '{rob.name}' differently")
-                for a, b in rob.rigid:
-                    p.setCollisionFilterPair(bid, bid, a, b, 0, physicsClientId=cid)
-                for link in range(-1, p.getNumJoints(bid, physicsClientId=cid)):
-                    p.setCollisionFilterGroupMask(bid, link, group, group | _STATIC_GROUP, physicsClientId=cid)
-                self.margin[bid] = rob.margin
-                if rob.body in w._dev:
-                    self.dev[bid] = w._dev[rob.body]
-                self.wmin[bid] = w._wmin[rob.body]
-                self.slot_of[bid] = k
-                row.append(bid)
-            self.bodies.append(row)
-        self.seen: dict | None = None              # obstacle-pair points of the last pass (see _sort_points)
-        self.safe: list | None = None              # a row proved collision-free, for parking
-        self.parked = [False] * self.slots
-        self.state_ok = [False] * self.slots      # the slot's state was proved collision-free
-        for k in range(self.slots):
-            self._park(k)
-
-    def layout(self) -> None:
-        """Follow the main world's Conf-row layout (the problem's robot control set)."""
-        w = self.world
-        self.plans = [[(bid,) + plan[1:] for bid, plan in zip(row, w._plan)] for row in self.bodies]
-        self.homes = [(r.home[:3].tolist(), r.home[3:].tolist(), r.se3) for r in w._robots]
-        self.controls = w._controls
-        self.safe = None
-        self.seen = None
-        for k in range(self.slots):
-            self.parked[k] = False
-            self.state_ok[k] = False
-            self._park(k)
-
-    def _park(self, k: int) -> None:
-        p, cid = self._p, self.cid
-        if not self.state_ok[k] and self.safe is not None:
-            self._apply(k, self.safe)              # no self-collision while waiting
-            self.state_ok[k] = True
-        for r, bid in enumerate(self.bodies[k]):
-            p.resetBasePositionAndOrientation(bid, [_PARK + 100.0 * k, _PARK + 100.0 * r, _PARK], [0, 0, 0, 1],
-                                              physicsClientId=cid)
-        self.parked[k] = True
-
-    def _apply(self, k: int, values: list) -> None:
-        p, cid = self._p, self.cid
-        if self.parked[k]:
-            for bid, (pos, orn, se3) in zip(self.bodies[k], self.homes):
-                if not se3:
-                    p.resetBasePositionAndOrientation(bid, pos, orn, physicsClientId=cid)
-            self.parked[k] = False
-        for body, se3, s, joints, columns in self.plans[k]:
-            if se3:
-                p.resetBasePositionAndOrientation(body, values[s:s + 3], values[s + 3:s + 7], physicsClientId=cid)
-            if joints:
-                p.resetJointStatesMultiDof(body, joints, [[values[c]] for c in columns], physicsClientId=cid)
-
-    def verdicts(self, part: list[list[float]], first_only: bool) -> list[bool]:
-        """Verdicts of up to `slots` rows from one detection pass; with first_only, up to the first False."""
-        p, cid = self._p, self.cid
-        m = len(part)
-        for k, values in enumerate(part):
-            self._apply(k, values)
-        for k in range(m, self.slots):
-            if not self.parked[k]:
-                self._park(k)
-        p.performCollisionDetection(physicsClientId=cid)
-        points = p.getContactPoints(physicsClientId=cid)
-        seen, self.seen = self.seen, {}
-        pairs: list[dict] = [{} for _ in range(m)]
-        deep: list = [None] * m
-        if points:
-            by_slot: list[list] = [[] for _ in range(self.slots)]
-            slot_of = self.slot_of
-            for cp in points:
-                k = slot_of.get(cp[1])
-                by_slot[slot_of[cp[2]] if k is None else k].append(cp)
-            margin, touch, concave = self.margin, self.world.touch, self.concave
-            for k, got in enumerate(by_slot):       # every slot's points go on record
-                if got:
-                    found = _sort_points(got, margin, touch, concave, seen, self.seen, self.world._deep)
-                    if k < m:
-                        pairs[k], deep[k] = found
-        out = []
-        certain = self.rules.certain
-        for k in range(m):
-            ok = deep[k] is None
-            if ok and pairs[k]:
-                got = pairs[k]
-                for a, b, la, lb, limit in sorted(got, key=got.__getitem__):
-                    d = min((pt[8] for pt in p.getClosestPoints(a, b, limit, la, lb, physicsClientId=cid)),
-                            default=math.inf)
-                    if d <= limit:
-                        # not sure (simplified pieces, or a piece that may be inside a convex part):
-                        # the main world decides the state on its exact copies
-                        if certain(d, limit, a, b, la, lb):
-                            ok = False
-                        else:
-                            ok = self.world.is_valid(part[k])
-                            self.world.checks -= 1     # counted by the batch call already
-                        break
-            self.state_ok[k] = ok
-            out.append(ok)
-            if ok:
-                self.safe = part[k]
-            elif first_only:
-                for j in range(k + 1, m):
-                    self.state_ok[j] = False
-                break
-        return out
-
-    def close(self) -> None:
-        cid = self.cid
-        if cid >= 0:
-            self.cid = -1
-            try:
-                self._p.disconnect(physicsClientId=cid)
-            except Exception:
-                pass
-
-
-def _sort_points(points, margin: dict, touch: float, concave: set, seen: dict | None,
-                 record: dict, trust: float = TRUST) -> tuple[dict, tuple | None]:
-    """Read one detection pass: (pairs to re-test by a fresh query -> their worst excess, a pair
-    decided colliding without one, or None); records each obstacle pair's points in `record`.
-
-    Bullet's persistent manifolds keep a point from an earlier pass while its bodies move along its
-    normal (a point is dropped only after BREAKING of sliding or of separation), so a deep point can
-    be stale: a finger that went through a glass wall still reports the wall, deeper and deeper.
-    Between two passes a stale point's position on a static obstacle stays bit for bit the same (the
-    manifold recomputes it from the obstacle's unchanged frame), while the narrow phase's new points
-    land elsewhere.  So a point deeper than TRUST on an obstacle pair decides alone when that position
-    was not reported by the previous pass (`seen`, None when unknown); every other pair past the
-    limit, and every obstacle pair (its triangles share one 4-point manifold, which can lose the
-    deepest point), gets a fresh query.  Pairs of two moving bodies always get one.
-    """
-    pairs: dict[tuple, float] = {}
-    deep = None
-    for cp in points:
-        a, b = cp[1], cp[2]
-        ma, mb = margin[a], margin[b]
-        if ma.__class__ is tuple:
-            ma = ma[cp[3] + 1]
-        if mb.__class__ is tuple:
-            mb = mb[cp[4] + 1]
-        limit = touch - ma - mb
-        excess = cp[8] - limit
-        ca = a in concave
-        if ca or b in concave:
-            key = (a, b, cp[3], cp[4], limit)
-            where = cp[5] if ca else cp[6]
-            got = record.get(key)
-            if got is None:
-                record[key] = got = set()
-            got.add(where)
-            if (deep is None and excess < -trust and seen is not None
-                    and where not in seen.get(key, ())):
-                deep = key
-        elif excess < 0.0:
-            key = (a, b, cp[3], cp[4], limit)
-        else:
-            continue
-        if excess < pairs.get(key, math.inf):
-            pairs[key] = excess
-    return pairs, deep
-
-
-def _per_link(values: list[float]) -> float | tuple:
-    """One number when every link has the same, else a tuple indexed by pybullet link index + 1."""
-    return values[0] if len(set(values)) == 1 else tuple(values)
-
-
-def _margin_of(margin: float | tuple, link: int) -> float:
-    """The margin a body's link subtracts: one number for the body, or one per pybullet link index + 1."""
-    return margin[link + 1] if margin.__class__ is tuple else margin
-
-
-@dataclass
-class _Certainty:
-    """When a fresh query's contact decides a pair without the exact copies (see `certain`); it
-    reads a world's per-body records (the same dicts, kept up to date by the world)."""
-
-    dev: dict            # robot body -> how much its pieces were simplified (per link)
-    solid: set           # bodies of closed convex obstacle parts
-    wmin: dict           # robot / held body -> thinnest piece (per link)
-    margin: dict         # body -> the margin its links subtract
-
-    def band(self, a: int, b: int, la: int, lb: int) -> float:
-        """How much closer than a pair's simplified pieces its exact hulls can be (0 for exact pieces)."""
-        dev = self.dev
-        return _margin_of(dev.get(a, 0.0), la) + _margin_of(dev.get(b, 0.0), lb)
-
-    def certain(self, d: float, limit: float, a: int, b: int, la: int, lb: int) -> bool:
-        """Does a pair a fresh query puts at d <= limit touch for sure?  Not when it is within the band
-        of simplified pieces, nor when a piece may lie wholly inside a closed convex obstacle part (it
-        then touches no triangle): a piece inside a convex part is at least its own thinnest width deep,
-        so a shallower contact crosses the part's surface.  Otherwise the exact copies decide."""
-        if d > limit - self.band(a, b, la, lb):
-            return False
-        solid = self.solid
-        if b in solid:
-            other, link, part = a, la, b
-        elif a in solid:
-            other, link, part = b, lb, a
-        else:
-            return True
-        depth = -d - MARGIN - self.margin[part]          # of the piece's core (Bullet's margins taken off)
-        return depth < 0.9 * _margin_of(self.wmin.get(other, 0.0), link)
 
 
 def _link_triangles(link) -> np.ndarray:
