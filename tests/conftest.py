@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
+from corpus import DEMOS, MODELS
 
 
 @pytest.fixture(scope="module")

@@ -23,7 +23,8 @@ from kauthpy.tamp import (ActionContext, ActionPluginError, ActionResult, Action
                           action_search_path, builtin_dir, check_actions, check_plugin, load_actions,
                           run_plugin)
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT
+
 DATA = Path(__file__).resolve().parent / "data"
 BAR = DATA / "tamp_bar" / "tampconfig_bar.xml"
 DOC = ROOT / "docs" / "actions.md"

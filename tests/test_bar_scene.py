@@ -7,7 +7,6 @@ from __future__ import annotations
 import importlib.util
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,7 +16,8 @@ from kauthpy.formats.tampconfig_xml import check_tampconfig, parse_tampconfig
 from kauthpy.formats.urdf import parse_urdf
 from kauthpy.model.problem import load_problem
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT
+
 BAR = ROOT / "problems" / "bar"
 PROBLEM = BAR / "bar.xml"
 DOMAIN = BAR / "pddl" / "robot_bartender.pddl"
@@ -52,8 +52,6 @@ def domain():
 
 def _params(domain) -> dict[str, tuple[str, ...]]:
     return {a.name: tuple(p.name for p in a.parameters) for a in domain.actions}
-
-
 
 
 # --------------------------------------------------------------------------- the problem and the models

@@ -7,7 +7,6 @@ import math
 import sqlite3
 import sys
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,7 +16,8 @@ from kauthpy.bench.runner import plan_benchmark, run_benchmark
 from kauthpy.formats.problem_xml import parse_problem
 from kauthpy.model.problem import load_problem
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT
+
 BAR = ROOT / "problems" / "bar"
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from bartender_studies import pick_best_two, straight_motion  # noqa: E402

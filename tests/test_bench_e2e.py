@@ -8,14 +8,14 @@ import sqlite3
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 
 from test_bench_runner import DETERMINISTIC, ROOT, runs_of
 from test_bench_store import dump, statistics_script
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+from corpus import SHARED
+
 SPASSAGE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Cube-sPassage_R2"
 DOORWAY = ROOT / "problems" / "bar_doorway.xml"
 needs_corpus = pytest.mark.skipif(not SPASSAGE.is_dir(), reason="shared/kautham-demos not present")

@@ -24,7 +24,8 @@ from kauthpy.bench.runner import plan_benchmark, run_benchmark
 from kauthpy.bench.store import StoreError
 from kauthpy.errors import KauthpyError
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT
+
 DOORWAY = ROOT / "problems" / "bar_doorway.xml"
 DETERMINISTIC = ("run_index", "seed", "solved", "status", "approximate_solution", "correct_solution",
                  "graph_states", "collision_checks", "solution_length", "simplified_solution_length")

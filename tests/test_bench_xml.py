@@ -9,8 +9,8 @@ import pytest
 from kauthpy.errors import FormatError, KauthpyError, MissingFileError, PlannerError
 from kauthpy.formats.benchmark_xml import SAMPLER_KEY, parse_benchmark
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+from corpus import ROOT, SHARED
+
 SPASSAGE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Cube-sPassage_R2"
 DOORWAY = ROOT / "problems" / "bar_doorway.xml"
 

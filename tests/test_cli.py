@@ -5,17 +5,15 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
 from kauthpy.cli.main import main
 from kauthpy.formats.taskfile_xml import read_taskfile
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import DEMOS, ROOT, needs_corpus
+
 EXAMPLE = ROOT / "problems" / "bar_doorway.xml"
-SHARED = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
-needs_corpus = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared/kautham-demos is absent")
 
 
 def run(*args) -> subprocess.CompletedProcess:
@@ -130,15 +128,15 @@ def test_check_and_plan_same_message_on_bad_input(tmp_path):
 
 @needs_corpus
 def test_missing_upstream_files_are_named():
-    r = run("check", SHARED / "chess" / "OMPL_RRTconnect_chess_ur3_gripper_1_bare.xml")
+    r = run("check", DEMOS / "chess" / "OMPL_RRTconnect_chess_ur3_gripper_1_bare.xml")
     assert r.returncode == 2 and "obstacles/chess/flat_support.urdf" in r.stderr
-    r = run("plan", SHARED / "MADAR" / "madar_chess.xml")
+    r = run("plan", DEMOS / "MADAR" / "madar_chess.xml")
     assert r.returncode == 2 and "robots/MADAR/madar_arm_right.urdf" in r.stderr
 
 
 @needs_corpus
 def test_unsupported_planner_is_refused_with_alternatives():
-    r = run("plan", SHARED / "Cube-sPassage_R2" / "OMPL_pRRT_bigcube-s-passage_R2.xml")
+    r = run("plan", DEMOS / "Cube-sPassage_R2" / "OMPL_pRRT_bigcube-s-passage_R2.xml")
     assert r.returncode == 2 and "omplpRRT" in r.stderr and "omplRRTConnect" in r.stderr
 
 

@@ -18,7 +18,8 @@ import pytest
 
 from kauthpy.cli.main import main
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT
+
 BLOCK = ROOT / "tests" / "data" / "tamp_block"
 CFG_NAME = "tampconfig_block.xml"
 BUILTINS = ["APPROACHSECTION.py", "MOVE.py", "PICK.py", "PLACE.py", "PREPAREDRINK.py", "RETRACTARM.py"]

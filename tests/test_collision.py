@@ -20,11 +20,8 @@ from kauthpy.errors import ControlError, KauthpyError, QueryError
 from kauthpy.model.problem import load_problem
 from kauthpy.model.se3 import pose_to_matrix
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-CORPUS = SHARED / "kautham-demos"
-DEMOS = CORPUS / "demos" / "OMPL_geo_demos"
-MODELS = CORPUS / "demos" / "models"
-EXPECTED = CORPUS / "expected"
+from corpus import DEMOS, EXPECTED, MODELS
+
 DATA = Path(__file__).resolve().parent / "data" / "collision"
 
 needs_corpus = pytest.mark.skipif(not (EXPECTED / "index.json").is_file(),

@@ -4,8 +4,6 @@ corpus problems, when no table is given, and that the native planners use them."
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from scipy.optimize import linprog
@@ -20,9 +18,8 @@ from kauthpy.motion.space import Layout
 from kauthpy.motion.validate import validate_path
 from kauthpy.planning import motion_problem, planner_params
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
+from corpus import DEMOS, MODELS
+
 corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 
 SPASSAGE = "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml"

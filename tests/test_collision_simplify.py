@@ -17,10 +17,7 @@ from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.geometry.distance import point_triangle_distances
 from kauthpy.model.problem import load_problem
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
-needs_corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
+from corpus import DEMOS, MODELS, needs_corpus
 
 
 def _piece(mesh: trimesh.Trimesh):

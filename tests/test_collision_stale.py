@@ -12,13 +12,9 @@ import pytest
 from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.model.problem import load_problem
 
-ROOT = Path(__file__).resolve().parents[1]
-CORPUS = ROOT.parent / "shared" / "kautham-demos"
-DEMOS = CORPUS / "demos" / "OMPL_geo_demos"
-MODELS = CORPUS / "demos" / "models"
-BAR = ROOT / "problems" / "bar"
+from corpus import DEMOS, MODELS, ROOT, needs_corpus
 
-needs_corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
+BAR = ROOT / "problems" / "bar"
 
 
 @pytest.fixture(scope="module")

@@ -18,11 +18,8 @@ from kauthpy.errors import MissingFileError
 from kauthpy.formats.taskfile_xml import read_taskfile
 from kauthpy.model.problem import load_problem
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-CORPUS = SHARED / "kautham-demos"
-DEMOS = CORPUS / "demos" / "OMPL_geo_demos"
-MODELS = CORPUS / "demos" / "models"
-EXPECTED = CORPUS / "expected"
+from corpus import DEMOS, EXPECTED, MODELS
+
 
 TOL = 1e-5
 

@@ -23,8 +23,8 @@ from kauthpy.motion.params import resolve_params
 from kauthpy.motion.registry import get_planner
 from kauthpy.planning import plan, planner_params
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "kautham-demos"
-DEMOS = SHARED / "demos" / "OMPL_geo_demos"
+from corpus import DEMOS, EXPECTED
+
 pytestmark = pytest.mark.skipif(not DEMOS.is_dir(), reason="../shared/kautham-demos is absent")
 
 MISSING_UPSTREAM = {"chess/OMPL_RRTconnect_chess_ur3_gripper_1_bare.xml": "obstacles/chess/flat_support.urdf",
@@ -50,7 +50,7 @@ def _is_problem(path: Path) -> bool:
 
 
 def kautham_loaded() -> set[str]:
-    index = json.loads((SHARED / "expected" / "index.json").read_text())
+    index = json.loads((EXPECTED / "index.json").read_text())
     return {e["problem"] for e in index["problems"] if e["status"] == "ok"}
 
 

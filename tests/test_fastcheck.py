@@ -19,15 +19,13 @@ from kauthpy.collision import fastcheck
 from kauthpy.collision.pybullet_world import PybulletWorld
 from kauthpy.model.problem import load_problem
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
+from corpus import DEMOS, MODELS, needs_corpus
+
 DATA = Path(__file__).resolve().parent / "data" / "collision"
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from fastcheck_agreement import boundary_rows  # noqa: E402  (the benchmark's bisection, shared)
 
-needs_corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 needs_compiled = pytest.mark.skipif(not fastcheck.available(), reason="built without a C compiler")
 
 

@@ -16,8 +16,8 @@ from kauthpy.errors import (ControlError, FormatError, KauthpyError, MissingFile
 from kauthpy.formats.problem_xml import parse_problem
 from kauthpy.model.problem import load_problem
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
+from corpus import MODELS
+
 
 BOX = '<visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual>'
 URDF = f"""<?xml version="1.0"?>
@@ -368,8 +368,6 @@ def test_urdf_without_links(tmp_path):
     files["urdf"].write_text('<?xml version="1.0"?>\n<robot name="arm">\n</robot>\n')
     expect(lambda: load_problem(files["problem"]), ModelError, files["urdf"], line=2,
            element="robot", words="no <link>")
-
-
 
 
 @pytest.mark.parametrize("name, words", [

@@ -1,6 +1,5 @@
 """kauthpy.model.ik: inverse kinematics in control space, checked by forward kinematics (Tiago's arm)."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,8 +10,8 @@ from kauthpy.model.controls import from_spec
 from kauthpy.model.problem import load_problem
 from kauthpy.model.se3 import axis_rotation
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-WAREHOUSE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Tiago_warehouse"
+from corpus import WAREHOUSE
+
 TOOL = 14                                   # arm_tool_link of tiago_right_try.urdf (the tampconfig's <Link>)
 REGION = [0.474, 0.05, 0.08, 0.657, 0.891, 0.131, 0.5, 0.5, 0.5]     # <Regioncontrols> of the pick
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,8 +11,8 @@ import pytest
 from kauthpy.errors import MeshError
 from kauthpy.formats.inventor import inventor_mesh, parse_inventor, read_inventor, shape_mesh
 
-CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "kautham-demos"
-MODELS = CORPUS / "demos" / "models"
+from corpus import CORPUS, MODELS
+
 IV = "#Inventor V2.1 ascii\n"
 
 

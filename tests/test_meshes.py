@@ -15,8 +15,8 @@ from kauthpy.geometry import meshes
 from kauthpy.geometry.meshes import (SUPPORTED_SUFFIXES, clear_cache, collada_frame, load_mesh,
                                      load_mesh_parts, primitive_mesh)
 
-CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "kautham-demos"
-MODELS = CORPUS / "demos" / "models"
+from corpus import CORPUS, MODELS
+
 IV = "#Inventor V2.1 ascii\n"
 
 

@@ -24,12 +24,10 @@ from kauthpy.motion.samplers import MAX_TRIALS, ControlMap, StateSampler, Unifor
 from kauthpy.motion.space import CheckCounter, Layout, MotionChecker, bisection_order
 from kauthpy.planning import motion_problem, robot_layouts
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
-MODELS = SHARED / "kautham-demos" / "demos" / "models"
+from corpus import DEMOS, MODELS, needs_corpus
+
 DATA = Path(__file__).resolve().parent / "data" / "collision"
 
-needs_corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 
 PROBLEMS = {  # problem -> states to compare
     "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml": 3000,

@@ -4,8 +4,6 @@ that solve() runs it (deterministically per seed) with paths that pass the indep
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -16,8 +14,8 @@ from kauthpy.motion.space import Layout
 from kauthpy.motion.validate import validate_path
 from kauthpy.planning import planner_params
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
+from corpus import DEMOS
+
 
 pytestmark = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
 

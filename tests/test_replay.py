@@ -15,10 +15,10 @@ from kauthpy.cli.main import main
 from kauthpy.formats.taskfile_xml import Segment, TaskFile, read_taskfile, write_taskfile
 from kauthpy.tamp.replay import replay_file
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT, WAREHOUSE
+
 BLOCK = ROOT / "tests" / "data" / "tamp_block"
 CFG = BLOCK / "tampconfig_block.xml"
-WAREHOUSE = Path("/work/shared/kautham-demos/demos/OMPL_geo_demos/Tiago_warehouse")
 
 
 @pytest.fixture(scope="module")

@@ -21,7 +21,8 @@ from kauthpy.tamp.motion_service import KauthpyMotionService, link_frame
 from kauthpy.tamp.pipeline import TampNoSolution, solve_tamp
 from kauthpy.tamp.protocol import WorldState
 
-ROOT = Path(__file__).resolve().parents[1]
+from corpus import ROOT, WAREHOUSE
+
 BLOCK = ROOT / "tests" / "data" / "tamp_block"
 CFG = BLOCK / "tampconfig_block.xml"
 DOC = ROOT / "docs" / "actions.md"
@@ -215,8 +216,6 @@ def test_two_held_objects_ride_on_the_link_that_holds_both_rigidly():
 
 
 # --------------------------------------------------------------------------- Kautham's Tiago warehouse: IK grasps
-
-WAREHOUSE = Path("/work/shared/kautham-demos/demos/OMPL_geo_demos/Tiago_warehouse")
 
 
 @pytest.mark.skipif(not (WAREHOUSE / "tampconfig_warehouse_can.xml").is_file(),

@@ -1,7 +1,6 @@
 """Kautham's own TAMP demo, Tiago warehouse: the red can is picked at counter B (inverse kinematics of its
 <Grasptransf>), carried to counter C and placed there; the task file written replays clean."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,8 @@ from kauthpy.tamp.motion_service import layouts_for_width, link_frame, quat_pose
 from kauthpy.tamp.pipeline import solve_tamp
 from kauthpy.tamp.replay import replay_file
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-WAREHOUSE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Tiago_warehouse"
+from corpus import WAREHOUSE
+
 CFG = WAREHOUSE / "tampconfig_warehouse_can.xml"
 
 pytestmark = pytest.mark.skipif(not CFG.is_file(), reason="Kautham's Tiago warehouse demo is not in ../shared")

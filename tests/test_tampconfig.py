@@ -11,8 +11,8 @@ from kauthpy.errors import FormatError, KauthpyError, MissingFileError
 from kauthpy.formats.tampconfig_xml import (ActionEntry, EntryMatchError, TampConfigSpec, assign_keys,
                                             check_tampconfig, parse_tampconfig, resolve_directory)
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-WAREHOUSE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Tiago_warehouse"
+from corpus import WAREHOUSE
+
 CAN = WAREHOUSE / "tampconfig_warehouse_can.xml"
 ABC = WAREHOUSE / "tampconfig_tiago_warehouse_counterABC.xml"
 DATA = Path(__file__).resolve().parent / "data"

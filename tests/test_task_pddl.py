@@ -12,7 +12,8 @@ from kauthpy.task.pddl import (Atom, Compare, DurativeAction, Equals, FHead, Flu
                                Timed, load, load_domain, load_problem, parse_domain, parse_problem,
                                write_domain, write_problem)
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+from corpus import SHARED
+
 PROBE = SHARED / "docs" / "planner_probe"
 WAREHOUSE = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos" / "Tiago_warehouse" / "ff-domains"
 PROBES = ["classical", "numeric", "numeric_noforall", "temporal", "temporal_noforall",

@@ -17,8 +17,8 @@ from kauthpy.formats.taskfile_xml import (ObjectPose, Segment, TaskFile, read_ta
                                           taskfile_to_string, write_taskfile)
 from kauthpy.formats.xmlio import parse_xml_bytes
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
+from corpus import DEMOS
+
 DATA = Path(__file__).resolve().parent / "data"
 CHESS_TASK = DEMOS / "chess" / "taskfile_kthconfig.xml"
 CAN_TASK = DEMOS / "Tiago_warehouse" / "taskfile_tampconfig_warehouse_can.xml"
