@@ -33,8 +33,8 @@ robot is in brings it to <InitControls> (or <Regioncontrols>) first; see _common
 
 import numpy as np
 
-from kauthpy.builtin_actions._common import (begin, keep_hand, object_matrix, require, robot_of, solve_ik,
-                                             where)
+from kauthpy.builtin_actions._common import (begin, ik_failure, keep_hand, object_matrix, require, robot_of,
+                                             solve_ik, where)
 from kauthpy.model.se3 import pose_to_matrix
 from kauthpy.tamp.protocol import Action, ActionResult, Issue, Segment, WorldChange
 
@@ -89,7 +89,7 @@ def refine(ctx):
         goal = solve_ik(ctx, robot, link, target_obj @ pose_to_matrix(np.asarray(tf, float)), region, control_file)
         if goal is None:
             yield ActionResult.no_motion(f"{ctx.action}: {alt}: no collision-free inverse kinematics"
-                                         f"{_why(ctx)}", alternative=alt)
+                                         f"{ik_failure(ctx)}", alternative=alt)
             continue
         init, bridge, note = begin(ctx, control_file, region, robot)
         if init is None:
@@ -108,11 +108,6 @@ def refine(ctx):
             continue
         yield ActionResult.refined([*bridge, Segment.transit(reach), Segment.transfer(back, obj, robot, link)],
                                    [WorldChange.attach(obj, robot, link)], alternative=alt, message=note)
-
-
-def _why(ctx) -> str:
-    why = getattr(ctx.motion, "ik_failure", "")
-    return f": {why}" if why else ""
 
 
 ACTION = Action(refine, name="pick", check=check)

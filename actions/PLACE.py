@@ -28,7 +28,8 @@ Two entry layouts:
 
 import numpy as np
 
-from kauthpy.builtin_actions._common import (axisymmetric, begin, keep_hand, pose7, require, solve_ik, where)
+from kauthpy.builtin_actions._common import (axisymmetric, begin, ik_failure, keep_hand, pose7, require, solve_ik,
+                                             where)
 from kauthpy.model.se3 import axis_angle_quat, axis_rotation, pose_to_matrix
 from kauthpy.tamp.protocol import Action, ActionResult, Issue, Segment, WorldChange
 
@@ -130,7 +131,7 @@ def refine(ctx):
                 break
         if goal is None:
             yield ActionResult.no_motion(f"{ctx.action}: {label}: no collision-free inverse kinematics"
-                                         f"{_why(ctx)}", alternative=label)
+                                         f"{ik_failure(ctx)}", alternative=label)
             continue
         down = ctx.motion.plan(goal, control_file=control_file, init_controls=init, time_limit=ctx.time_limit)
         if not down.solved:
@@ -162,11 +163,6 @@ def _turns(ctx, place, robot, link, init, rel):
         turned[:3, :3] = place[:3, :3] @ axis_rotation(np.array([0.0, 0.0, 1.0]), theta)
         out.append(turned)
     return out
-
-
-def _why(ctx) -> str:
-    why = getattr(ctx.motion, "ik_failure", "")
-    return f": {why}" if why else ""
 
 
 ACTION = Action(refine, name="place", check=check)

@@ -206,6 +206,12 @@ def solve_ik(ctx, robot, link, target, start_controls, control_file, restarts=No
         return ctx.motion.ik(robot, link, pose7(target))
 
 
+def ik_failure(ctx) -> str:
+    """The motion service's reason the last inverse kinematics failed, as ": reason" ("" without one)."""
+    why = getattr(ctx.motion, "ik_failure", "")
+    return f": {why}" if why else ""
+
+
 def keep_hand(ctx, robot, link, target, hand_from):
     """`target` controls with the controls that do not move `link` (a hand) taken from `hand_from`."""
     moves = getattr(ctx.motion, "link_controls", None)
