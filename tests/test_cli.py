@@ -67,6 +67,25 @@ def test_plan_bad_options_are_one_line_errors(args, words):
     assert len(r.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.parametrize("command", ["plan", "solve", "benchmark"])
+def test_a_negative_or_non_integer_seed_is_refused(command, tmp_path):
+    target = {"plan": EXAMPLE, "solve": ROOT / "tampconfigs" / "bartender.xml"}.get(command, tmp_path / "b.xml")
+    for seed in ("-3", "x"):
+        r = run(command, target, "-o", tmp_path / "out", "--seed", seed)
+        assert r.returncode == 2 and "--seed: expected a non-negative integer" in r.stderr
+        assert "Traceback" not in r.stderr and not (tmp_path / "out").exists()
+
+
+def test_plan_checks_its_output_before_planning(tmp_path):
+    r = run("plan", EXAMPLE, "-o", tmp_path / "no" / "path.xml")
+    assert r.returncode == 2 and "directory" in r.stderr and "does not exist" in r.stderr
+    assert "planner:" not in r.stdout                 # refused before any planning
+    r = run("plan", EXAMPLE, "-o", tmp_path, "--force")
+    assert r.returncode == 2 and "found a directory" in r.stderr and tmp_path.is_dir()
+    r = run("check", tmp_path)
+    assert r.returncode == 2 and "found a directory" in r.stderr and "Traceback" not in r.stderr
+
+
 def test_conf_prints_row_and_verdict(capsys):
     assert main(["conf", str(EXAMPLE), "--controls", "0.2 0.5 0.25", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from ..errors import KauthpyError
 
@@ -16,6 +17,36 @@ def add_models(p: argparse.ArgumentParser) -> None:
 def add_json(p: argparse.ArgumentParser) -> None:
     """--json: print the result as JSON."""
     p.add_argument("--json", action="store_true", help="print the result as JSON")
+
+
+def seed_value(text: str) -> int:
+    """A --seed value: a non-negative integer (argparse type)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, found {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, found {value}")
+    return value
+
+
+def add_seed(p: argparse.ArgumentParser, help: str) -> None:
+    """--seed S: a non-negative integer (default None: drawn and reported)."""
+    p.add_argument("--seed", type=seed_value, default=None, help=help)
+
+
+def output_file(path: str | None, force: bool) -> Path | None:
+    """The -o file, checked before any work: not a directory, its directory there, not there yet unless force."""
+    if not path:
+        return None
+    out = Path(path)
+    if out.is_dir():
+        raise KauthpyError(f"{out}: an output file expected, found a directory")
+    if out.exists() and not force:
+        raise KauthpyError(f"{out} exists; pass --force to overwrite it")
+    if not (out.parent if str(out.parent) else Path(".")).is_dir():
+        raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+    return out
 
 
 def parse_params(items: list[str]) -> dict[str, str]:

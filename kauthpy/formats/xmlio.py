@@ -48,6 +48,8 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
 def parse_xml(path: str | Path, what: str = "XML file") -> etree._Element:
     """Read and safely parse an XML file, raising clear errors for missing or malformed files."""
     p = Path(path)
+    if p.is_dir():
+        raise MissingFileError(f"{what} expected, found a directory", file=str(p))
     if not p.is_file():
         raise MissingFileError(f"{what} not found", file=str(p))
     size = p.stat().st_size

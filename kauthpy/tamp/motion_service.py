@@ -28,7 +28,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..errors import ControlError, QueryError
+from ..errors import ControlError, KauthpyError, QueryError
 from ..formats.controls_xml import parse_controls
 from ..model.controls import ControlSet, from_spec
 from ..model.problem import Problem
@@ -223,6 +223,8 @@ class KauthpyMotionService:
                  timeout_retries: int = 1):
         self.problem = problem
         self.seed = int(np.random.SeedSequence().generate_state(1)[0] & 0x7FFFFFFF) if seed is None else int(seed)
+        if self.seed < 0:
+            raise KauthpyError(f"seed must be a non-negative integer, got {self.seed}")
         self.planner = planner
         self.params = dict(params or {})
         self.time_limit = time_limit

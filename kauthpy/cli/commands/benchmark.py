@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_models
+from ..options import add_models, add_seed
 
 
 def add_arguments(p) -> None:
@@ -21,8 +21,8 @@ def add_arguments(p) -> None:
     p.add_argument("file", metavar="FILE", help="benchmark file (.xml), or 'report' to rebuild a report")
     p.add_argument("folder", nargs="?", metavar="DIR", help="with 'report': the results folder")
     p.add_argument("-o", "--output", metavar="DIR", help="results folder (database, log, plots, report)")
-    p.add_argument("--seed", type=int, default=None,
-                   help="base seed; each run's seed derives from it (default: drawn, stored, reused on resume)")
+    add_seed(p, "base seed, a non-negative integer; each run's seed derives from it (default: drawn, stored, "
+                "reused on resume)")
     p.add_argument("--jobs", type=int, default=1, metavar="N", help="runs in parallel processes (default 1)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="run on a dask.distributed cluster instead of local processes")
@@ -59,8 +59,6 @@ def _check(args) -> None:
         raise KauthpyError(f"--jobs must be at least 1, found {args.jobs}")
     if args.scheduler and args.jobs != 1:
         raise KauthpyError("--jobs and --scheduler exclude each other (the cluster decides)")
-    if args.seed is not None and args.seed < 0:
-        raise KauthpyError(f"--seed must be >= 0, found {args.seed}")
     if args.runs is not None and args.runs < 1:
         raise KauthpyError(f"--runs must be at least 1, found {args.runs}")
     if args.max_time is not None and not args.max_time > 0:

@@ -24,6 +24,8 @@ def _vectors(args) -> list[tuple[str, list[float]]]:
     if args.controls is not None:
         return [("--controls", parse_vector(args.controls, "--controls"))]
     path = Path(args.controls_file)
+    if path.is_dir():
+        raise KauthpyError(f"{path}: a controls file (one vector a line) expected, found a directory")
     if not path.is_file():
         raise KauthpyError(f"{path}: controls file not found")
     out = []

@@ -3,17 +3,16 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import add_json, add_models, parse_params
+from ..options import add_json, add_models, add_seed, output_file, parse_params
 
 
 def add_arguments(p) -> None:
     p.add_argument("problem", help="Kautham problem file (.xml)")
     p.add_argument("-o", "--output", help="task file to write (one <Transit> of <Conf> rows)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
-    p.add_argument("--seed", type=int, default=None, help="random seed (same seed, same path)")
+    add_seed(p, "random seed, a non-negative integer (same seed, same path)")
     p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help='planner parameter override, e.g. --param "Range=0.1" (repeatable)')
@@ -30,9 +29,7 @@ def run(args) -> int:
     from ...model.problem import load_problem
     from ...planning import plan
 
-    out = Path(args.output) if args.output else None
-    if out is not None and out.exists() and not args.force:
-        raise KauthpyError(f"{out} exists; pass --force to overwrite it")
+    out = output_file(args.output, args.force)
     if args.time is not None and not args.time > 0:
         raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
     problem = load_problem(args.problem, tuple(args.models))

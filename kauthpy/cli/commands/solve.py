@@ -14,14 +14,14 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, parse_params
+from ..options import add_json, add_models, add_seed, output_file, parse_params
 
 
 def add_arguments(p) -> None:
     p.add_argument("tampconfig", help="tampconfig file (<Config>)")
     p.add_argument("-o", "--output", help="task file to write (without it: solve and report, write nothing)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
-    p.add_argument("--seed", type=int, default=None, help="random seed (same seed, same task file)")
+    add_seed(p, "random seed, a non-negative integer (same seed, same task file)")
     p.add_argument("--planner", default=None, metavar="NAME",
                    help="task planner: fast-downward, fast-downward-opt, kauthpy-gbfs, kauthpy-astar, "
                         "kauthpy-bfs, kairos (default: the first installed one that fits the PDDL)")
@@ -47,12 +47,7 @@ def add_arguments(p) -> None:
 
 
 def _check_args(args) -> Path | None:
-    out = Path(args.output) if args.output else None
-    if out is not None:
-        if out.exists() and not args.force:
-            raise KauthpyError(f"{out} exists; pass --force to overwrite it")
-        if not out.parent.is_dir():
-            raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+    out = output_file(args.output, args.force)
     if args.time is not None and not args.time > 0:
         raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
     if not args.budget > 0:
