@@ -42,16 +42,21 @@ def test_rotation_vector_and_pose_error():
     assert np.isclose(dp, 0.5) and np.isclose(dr, 0.25)
 
 
-def test_jacobian_matches_finite_differences(arm):
+@pytest.mark.parametrize("at_one", [None, 1, 4])
+def test_jacobian_matches_finite_differences(arm, at_one):
+    """Each column is the link's motion per unit control (a control at 1 differenced backwards)."""
     cs, kin = arm
     c = np.array(REGION)
+    if at_one is not None:
+        c[at_one] = 1.0
     frame, J = kin(c)
     for k in range(cs.size):
         d = c.copy()
-        d[k] += 1e-6
+        step = 1e-6 if d[k] + 1e-6 <= 1.0 else -1e-6
+        d[k] += step
         f = kin.frame(d)
-        col = np.concatenate([(f[:3, 3] - frame[:3, 3]) / 1e-6,
-                              ik.rotation_vector(f[:3, :3] @ frame[:3, :3].T) / 1e-6])
+        col = np.concatenate([(f[:3, 3] - frame[:3, 3]) / step,
+                              ik.rotation_vector(f[:3, :3] @ frame[:3, :3].T) / step])
         assert np.allclose(J[:, k], col, atol=1e-4), k
     assert J[:, -1].tolist() == [0.0] * 6                  # the fingers do not move the tool link
     assert kin.moving_controls(c).tolist() == [True] * 8 + [False]

@@ -69,6 +69,19 @@ class LinkKinematics:
         se3 = controls.se3[robot]
         base_rows = controls.K[robot][:6] if se3 else np.zeros((6, controls.size))
         self.base_controls = np.flatnonzero(np.any(base_rows != 0.0, axis=0))
+        self._joint_controls = np.setdiff1d(np.arange(controls.size), self.base_controls)
+        # the robot's control-to-joint map, for all finite-difference steps at once (Body.joint_values)
+        b = self.body
+        self._K, self._o = controls.K[robot][6:], controls.offsets[robot][6:]
+        self._lower, self._span = b.lower, b.upper - b.lower
+        self._lo, self._hi = np.minimum(b.lower, b.upper), np.maximum(b.lower, b.upper)
+        self._movable = b.movable[:, None]
+
+    def _joints_of(self, C: np.ndarray) -> np.ndarray:
+        """Joint values (n, m) of the m control vectors that are the columns of C (p, m)."""
+        P = np.clip(self._o[:, None] + self._K @ (C - 0.5), 0.0, 1.0)
+        V = np.clip(self._lower[:, None] + P * self._span[:, None], self._lo[:, None], self._hi[:, None])
+        return np.where(self._movable, V, 0.0)
 
     def _state(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.controls.body_states(c)[self.robot]
@@ -106,21 +119,25 @@ class LinkKinematics:
             lk = self.model.links[k]
             axis = frames[k][:3, :3] @ lk.axis
             if lk.rotational:
-                Jq[:3, k - 1] = np.cross(axis, p - frames[k][:3, 3])
+                (a0, a1, a2), (r0, r1, r2) = axis.tolist(), (p - frames[k][:3, 3]).tolist()
+                Jq[:3, k - 1] = (a1 * r2 - a2 * r1, a2 * r0 - a0 * r2, a0 * r1 - a1 * r0)    # axis x r
                 Jq[3:, k - 1] = axis
             else:
                 Jq[:3, k - 1] = axis
         J = np.empty((6, c.size))
-        for k in range(c.size):
+        steps = np.where(c + h <= 1.0, h, -h)
+        ks = self._joint_controls
+        if ks.size:                      # every joint control's step in one pass of the joint map
+            C = np.repeat(c[:, None], ks.size + 1, axis=1)
+            C[ks, np.arange(1, ks.size + 1)] += steps[ks]
+            V = self._joints_of(C)
+            J[:, ks] = Jq @ ((V[:, 1:] - V[:, :1]) / steps[ks])
+        for k in self.base_controls:
             d = c.copy()
-            step = h if d[k] + h <= 1.0 else -h
-            d[k] += step
-            if k in self.base_controls:
-                f = self.frame(d)
-                J[:3, k] = (f[:3, 3] - p) / step
-                J[3:, k] = rotation_vector(f[:3, :3] @ cur[:3, :3].T) / step
-            else:
-                J[:, k] = Jq @ ((self._state(d)[1] - joints) / step)
+            d[k] += steps[k]
+            f = self.frame(d)
+            J[:3, k] = (f[:3, 3] - p) / steps[k]
+            J[3:, k] = rotation_vector(f[:3, :3] @ cur[:3, :3].T) / steps[k]
         return cur, J
 
 
