@@ -895,7 +895,7 @@ class PybulletWorld:
                         out.append(np.asarray(v, float) @ frame[:3, :3].T + frame[:3, 3])
                 return out
 
-            tris = self._triangles()
+            tris = self.obstacle_triangles()
             others = [q for r in self._robots if r is not rob for q in world_pieces(r)]
             moving = world_pieces(rob)
             eps = band(tris, *moving, *others)
@@ -906,8 +906,8 @@ class PybulletWorld:
         self._tables[key] = table
         return table
 
-    def _triangles(self) -> np.ndarray:
-        """(t, 3, 3) triangles of every collision obstacle not attached, as placed now."""
+    def obstacle_triangles(self) -> np.ndarray:
+        """(t, 3, 3) world triangles of every collision obstacle not attached, as placed now."""
         triangles = []
         for ob in self._obstacles.values():
             if not ob.collision or ob.name in self._attached:
@@ -921,7 +921,7 @@ class PybulletWorld:
 
     def _refresh(self) -> None:
         """Give the compiled checker the obstacles' triangles where they are now."""
-        self._fast.set_triangles(self._triangles())
+        self._fast.set_triangles(self.obstacle_triangles())
         self._fresh = True
 
     def _compiled(self) -> CompiledChecker | None:
@@ -950,7 +950,7 @@ class PybulletWorld:
                         prepared[key] = prepare(self._hulls.pieces(ob.model.links[0], exact=True))
                     held.append(Held(att.link, att.relative, prepared[key]))
             specs.append(RobotSpec(rob.model, rob.home, prepared[rob.index], self._self_pairs(rob), held))
-        fast = CompiledChecker(specs, self._triangles(), self.touch)
+        fast = CompiledChecker(specs, self.obstacle_triangles(), self.touch)
         for rob in self._robots:
             fast.set_layout(rob.index, rob.se3, rob.start)
         self._fresh = True

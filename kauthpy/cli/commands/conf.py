@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, parse_vector
+from ..options import add_json, add_models, output_file, parse_vector
 
 
 def add_arguments(p) -> None:
@@ -16,6 +16,8 @@ def add_arguments(p) -> None:
     g.add_argument("--controls-file", metavar="FILE", help="one control vector per line")
     p.add_argument("--control-file", metavar="F.cntr",
                    help="robot control file to use instead of the problem's (as the TAMP layer swaps them)")
+    p.add_argument("--picture", metavar="PNG", help="also draw the scene with the robots at the configuration(s)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing picture")
     add_models(p)
     add_json(p)
 
@@ -41,6 +43,7 @@ def run(args) -> int:
     from ...collision.pybullet_world import PybulletWorld
     from ...model.problem import load_problem
 
+    picture = output_file(args.picture, args.force)
     problem = load_problem(args.problem, tuple(args.models))
     if args.control_file:
         problem.set_robot_controls(args.control_file)
@@ -56,6 +59,12 @@ def run(args) -> int:
                 "collision_free": report.collision_free,
                 "contacts": [{"kind": k.kind, "body": k.body, "link": k.link, "other": k.other,
                               "other_link": k.other_link} for k in report.contacts]})
+        if picture is not None:
+            from ...fileio import atomic_write_bytes
+            from ...picture import path_picture
+
+            atomic_write_bytes(picture, path_picture(world, [r["conf"] for r in results], title=problem.file.name),
+                               force=args.force)
     if args.json:
         print(json.dumps(results[0] if args.controls is not None else results, indent=2))
         return 0

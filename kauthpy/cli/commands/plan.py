@@ -20,8 +20,19 @@ def add_arguments(p) -> None:
                    help="planning time limit (default: the file's _Max Planning Time)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    p.add_argument("--picture", metavar="PNG",
+                   help="also draw the scene and the path (the init and the goal when no path is found) as a PNG")
     add_models(p)
     add_json(p)
+
+
+def _draw(problem, rows, path, force: bool) -> None:
+    from ...collision.pybullet_world import PybulletWorld
+    from ...fileio import atomic_write_bytes
+    from ...picture import path_picture
+
+    with PybulletWorld(problem) as world:
+        atomic_write_bytes(path, path_picture(world, rows, title=problem.file.name), force=force)
 
 
 def run(args) -> int:
@@ -30,6 +41,7 @@ def run(args) -> int:
     from ...planning import plan
 
     out = output_file(args.output, args.force)
+    picture = output_file(args.picture, args.force)
     if args.time is not None and not args.time > 0:
         raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
     problem = load_problem(args.problem, tuple(args.models))
@@ -38,9 +50,14 @@ def run(args) -> int:
     outcome = plan(problem, planner=args.planner, params=parse_params(args.param),
                    time_limit=args.time, seed=args.seed, resolution=args.resolution)
     r = outcome.result
+    if picture is not None:
+        found = r.path is not None and len(r.path) > 0
+        _draw(problem, r.path if found else [problem.conf(problem.init), problem.conf(problem.goal)], picture,
+              args.force)
     if args.json:
         d = outcome.to_dict()
         d["output"] = str(out) if (out and outcome.solved) else None
+        d["picture"] = str(picture) if picture is not None else None
         print(json.dumps(d, indent=2))
     else:
         print(f"planner:          {r.planner}")
@@ -53,10 +70,12 @@ def run(args) -> int:
         print(f"collision checks: {r.collision_checks}")
         if outcome.failures:
             print(f"re-validation:    FAILED at {len(outcome.failures)} place(s): {outcome.failures[:3]}")
+        if picture is not None:
+            print(f"picture:          {picture}")
     if not outcome.solved:
         why = "the path failed kauthpy's independent re-validation" if outcome.failures else \
             f"no exact solution within the time limit ({r.status.name.lower()})"
-        raise NoSolutionError(f"{problem.file.name}: {why}; nothing written")
+        raise NoSolutionError(f"{problem.file.name}: {why}; no task file written")
     if out is not None:
         task = TaskFile(name=problem.file.name, initial_state=(),
                         segments=(Segment("Transit", tuple(tuple(map(float, c)) for c in r.path)),))
