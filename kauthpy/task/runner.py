@@ -15,6 +15,7 @@ from __future__ import annotations
 import atexit
 import ctypes
 import os
+import select
 import shutil
 import signal
 import subprocess
@@ -197,7 +198,7 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
         timed_out = False
         try:
             try:
-                proc.wait(timeout=max(time_limit, 0.0))
+                _wait(proc, max(time_limit, 0.0))
             except subprocess.TimeoutExpired:
                 timed_out = True
                 kill_group(pgid, signal.SIGTERM)
@@ -232,6 +233,20 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
         return RunResult(planner, tuple(argv), code, stdout, stderr, elapsed, pgid, files)
     finally:
         shutil.rmtree(folder, ignore_errors=True)
+
+
+def _wait(proc: subprocess.Popen, timeout: float) -> int:
+    """proc.wait(timeout), woken the moment the process ends (a pidfd; Popen.wait polls every 50 ms)."""
+    try:
+        fd = os.pidfd_open(proc.pid)
+    except (AttributeError, OSError):
+        return proc.wait(timeout=timeout)
+    try:
+        if not select.select([fd], [], [], timeout)[0]:
+            raise subprocess.TimeoutExpired(proc.args, timeout)
+    finally:
+        os.close(fd)
+    return proc.wait()
 
 
 def _start(argv, folder: Path, out, err, env) -> subprocess.Popen:
