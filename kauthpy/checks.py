@@ -59,7 +59,7 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
     """Load a problem, build its collision world, check planner, parameters and query ends."""
     from .collision.pybullet_world import PybulletWorld
     from .model.problem import load_problem
-    from .planning import describe_collision
+    from .planning import describe_collision, out_of_bounds
 
     report = CheckReport(str(path))
     problem = load_problem(path, models)          # a load error is final: it propagates
@@ -77,7 +77,12 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
     with PybulletWorld(problem) as world:
         for what, c in (("init", problem.init), ("goal", problem.goal)):
             conf = rc.conf(c)
-            if world.is_valid(conf):
+            outside = out_of_bounds(problem, conf)
+            if outside:
+                report.errors.append(KauthpyError(f"the query {what} is outside the planning space: {outside}",
+                                                  file=str(problem.file), line=problem.spec.query.line,
+                                                  element="Query"))
+            elif world.is_valid(conf):
                 report.summary.append(f"query {what}: collision-free")
             else:
                 report.errors.append(KauthpyError(

@@ -2,7 +2,9 @@
 
 Either the complete new content is at `path`, or `path` is untouched and no temp file is left.
 Without `force` an existing file is never replaced; the check is atomic where the filesystem
-supports hard links (the temp file is linked to `path`, which fails if `path` exists).
+supports hard links (the temp file is linked to `path`, which fails if `path` exists).  With `force`
+a symbolic link is written through (the file it names is replaced, the link kept), and a device, a
+pipe or a socket is never replaced.
 """
 
 from __future__ import annotations
@@ -73,6 +75,10 @@ def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) ->
         raise WriteError("is a directory, not a file", file=str(path))
     if not force and os.path.lexists(path):
         raise _refuse(path)
+    if path.is_symlink():                     # write the file the link names, and keep the link
+        path = Path(os.path.realpath(path))
+    if path.exists() and not path.is_file():  # a device, a FIFO, a socket: never replaced
+        raise WriteError("is not a regular file (a device, a pipe or a socket); not replaced", file=str(path))
     directory = path.parent if str(path.parent) else Path(".")
     if not directory.is_dir():
         raise WriteError(f"directory '{directory}' does not exist", file=str(path))

@@ -60,6 +60,21 @@ def describe_collision(world: PybulletWorld, conf: np.ndarray) -> str:
     return "; ".join(parts) + (f"; and {more} more" if more > 0 else "")
 
 
+def out_of_bounds(problem: Problem, conf) -> str:
+    """Which conf number lies outside the planner's bounds (the robots' Limits and joint limits), or ""."""
+    from .motion.space import DBL_EPS, Layout
+
+    layout = Layout(robot_layouts(problem))
+    names = [f"{body.name}/{dof}" for body, se3 in zip(problem.robots, problem.robot_controls.se3)
+             for dof in ((["X", "Y", "Z", "qx", "qy", "qz", "qw"] if se3 else []) + body.dof_names[6:])]
+    for i, lo, hi in zip(layout.lin_idx.tolist(), layout.lin_lo.tolist(), layout.lin_hi.tolist()):
+        v = float(conf[i])
+        if not lo - DBL_EPS <= v <= hi + DBL_EPS:
+            name = names[i] if i < len(names) else f"conf number {i}"
+            return f"{name} = {v:g} is outside [{lo:g}, {hi:g}] (check the control file's offsets and the Limits)"
+    return ""
+
+
 def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
                    goal_controls=None) -> MotionProblem:
     """Build the motion problem of a query (default: the problem's first query), refusing colliding ends."""
@@ -68,6 +83,10 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
     goal_c = problem.goal if goal_controls is None else rc.check(goal_controls, "goal controls")
     init, goal = rc.conf(init_c), rc.conf(goal_c)
     for what, conf in (("init", init), ("goal", goal)):
+        outside = out_of_bounds(problem, conf)
+        if outside:
+            raise QueryError(f"the query {what} is outside the planning space: {outside}",
+                             file=str(problem.file), line=problem.spec.query.line, element="Query")
         if not world.is_valid(conf):
             raise QueryError(f"the query {what} is in collision: {describe_collision(world, conf)}",
                              file=str(problem.file), line=problem.spec.query.line, element="Query")

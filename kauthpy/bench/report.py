@@ -12,13 +12,15 @@ import base64
 import json
 import math
 import re
+import sqlite3
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from sqlite_utils.db import NotFoundError
 
 from ..fileio import atomic_write_text
-from .store import BenchmarkStore, only_database, settings_lines
+from .store import BenchmarkStore, StoreError, only_database, settings_lines
 
 PLOT_DIR = "plots"
 REPORT_NAME = "report.html"
@@ -336,8 +338,12 @@ def build_report(folder: str | Path, database: Path | None = None) -> Report:
     folder = Path(folder)
     db_path = database or only_database(folder)
     with BenchmarkStore(db_path) as store:
-        summaries = summarize(store)
-        logs = store.write_logs(folder)
+        try:
+            summaries = summarize(store)
+            logs = store.write_logs(folder)
+        except (ValueError, TypeError, KeyError, sqlite3.Error, NotFoundError) as exc:
+            raise StoreError(f"{db_path}: the database cannot be read ({exc.__class__.__name__}: {exc}); "
+                             "is it damaged?") from None
     images = {s.index: plot_experiment(s, folder / PLOT_DIR) for s in summaries}
     html = write_html(summaries, images, folder / REPORT_NAME, db_path)
     return Report(db_path, summaries, html, [p for ps in images.values() for p in ps], logs)

@@ -27,6 +27,9 @@ from .log import RUN_COLUMNS, RUN_PROPERTIES, STATUS_ENUM, LogExperiment, LogPla
 DIGEST_COLUMN = "benchmark_digest"
 
 
+REQUIRED_TABLES = ("experiments", "plannerConfigs", "runs")    # of OMPL's schema, what kauthpy reads
+
+
 class StoreError(KauthpyError):
     """The output folder or its database cannot be used for this benchmark."""
 
@@ -181,6 +184,11 @@ class BenchmarkStore:
         if DIGEST_COLUMN not in cols:
             self.db.close()
             raise StoreError(f"{self.path} is not a kauthpy benchmark database")
+        missing = [t for t in REQUIRED_TABLES if not self.db[t].exists()]
+        if missing:
+            self.db.close()
+            raise StoreError(f"{self.path} is a damaged kauthpy benchmark database: no table "
+                             f"{', '.join(missing)}")
         self._exp_ids = {int(r["experiment_index"]): int(r["id"])
                          for r in self.db.query("SELECT id, experiment_index FROM experiments")}
         self._planner_ids: dict[tuple[int, str], int] = {}

@@ -35,18 +35,35 @@ def add_seed(p: argparse.ArgumentParser, help: str) -> None:
     p.add_argument("--seed", type=seed_value, default=None, help=help)
 
 
-def output_file(path: str | None, force: bool) -> Path | None:
-    """The -o file, checked before any work: not a directory, its directory there, not there yet unless force."""
+def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
+    """The -o file, checked before any work: not a directory, its directory there, not there yet unless
+    force, and none of the command's `inputs` (even with force)."""
     if not path:
         return None
     out = Path(path)
-    if out.is_dir():
-        raise KauthpyError(f"{out}: an output file expected, found a directory")
-    if out.exists() and not force:
-        raise KauthpyError(f"{out} exists; pass --force to overwrite it")
-    if not (out.parent if str(out.parent) else Path(".")).is_dir():
-        raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+    try:
+        for given in inputs:
+            if out.exists() and Path(given).exists() and out.samefile(given):
+                raise KauthpyError(f"{out} is the command's own input {given}; write the output elsewhere")
+        if out.is_dir():
+            raise KauthpyError(f"{out}: an output file expected, found a directory")
+        if out.exists() and not force:
+            raise KauthpyError(f"{out} exists; pass --force to overwrite it")
+        if out.exists() and not out.is_file():
+            raise KauthpyError(f"{out} is not a regular file (a device, a pipe or a socket); not replaced")
+        if not (out.parent if str(out.parent) else Path(".")).is_dir():
+            raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+    except OSError as exc:                      # e.g. a name longer than the file system allows
+        raise KauthpyError(f"cannot write {out}: {exc.strerror or exc}") from None
     return out
+
+
+def check_seconds(value: float | None, option: str) -> None:
+    """A time option (--time, --budget, --max-time): None, or positive seconds up to MAX_TIME."""
+    from ..motion.params import MAX_TIME
+
+    if value is not None and not 0 < value <= MAX_TIME:
+        raise KauthpyError(f"{option} must be a positive number of seconds up to {MAX_TIME:g}, found {value}")
 
 
 def parse_params(items: list[str]) -> dict[str, str]:

@@ -36,6 +36,7 @@ SAMPLER_LABELS = ("random", "halton", "sdk", "gaussian")
 _SAMPLER_NAMES = {"random": 0, "r": 0, "halton": 1, "h": 1, "sdk": 2, "gaussian": 3, "g": 3,
                   "gauss": 3, "0": 0, "1": 1, "2": 2, "3": 3}
 
+MAX_RUNS = 1_000_000      # runs of one experiment (a run's row id must fit SQLite's integers, and a human's patience)
 PARAMETER_NAMES = ("maxTime", "maxMem", "runCount", "timeBetweenUpdates", "displayProgress",
                    "saveConsoleOutput", "filename")
 DEFAULTS = {"maxTime": 5.0, "maxMem": 4096.0, "runCount": 100, "timeBetweenUpdates": 0.05,
@@ -147,8 +148,8 @@ def _parameter_value(name: str, text: str, *, file: str, line: int):
                           element=el)
     v = _number(text, file=file, line=line, element=el, what=what)
     if name == "runCount":
-        if v != int(v) or v < 1:
-            raise FormatError(f"{what}: expected a whole number of runs >= 1, found {text!r}",
+        if v != int(v) or not 1 <= v <= MAX_RUNS:
+            raise FormatError(f"{what}: expected a whole number of runs from 1 to {MAX_RUNS}, found {text!r}",
                               file=file, line=line, element=el)
         return int(v)
     if name in ("maxTime", "maxMem") and not v > 0:

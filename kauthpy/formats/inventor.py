@@ -678,17 +678,25 @@ def _transform_matrix(t, r, s, so, c) -> np.ndarray:
             @ _translation(-np.asarray(c, dtype=np.float64)))
 
 
+MAX_VISITS = 100_000     # nodes a traversal may visit, DEF/USE expanded (the corpus: at most 51)
+
+
 class _Walker:
     """Replay Coin's traversal over the node graph, appending a Shape for each solid drawn."""
 
     def __init__(self, file: str, mode: str, out: list[Shape]):
         self.file, self.mode, self.out = file, mode, out
+        self.visits = 0
 
     def walk_all(self, nodes, state: _State) -> None:
         for node in nodes:
             self.walk(node, state)
 
     def walk(self, node: _Node, state: _State) -> None:
+        self.visits += 1
+        if self.visits > MAX_VISITS:           # a DEF/USE bomb: each level USEs the last twice
+            raise MeshError(f"the scene graph expands to more than {MAX_VISITS} nodes (USE of USE ...); "
+                            "not a model Kautham could load", file=self.file, line=node.line)
         handler = getattr(self, "_" + node.name, None) if node.name in _SCHEMA else None
         if handler is None:
             if node.name in _UNSUPPORTED_GEOMETRY:

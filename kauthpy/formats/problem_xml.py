@@ -76,15 +76,26 @@ class ProblemSpec:
 
 
 _HOME_KEYS = ("X", "Y", "Z", "WX", "WY", "WZ", "TH")
+MAX_NUMBER = 1e6          # scales, Home coordinates, Limits: larger ones are mistakes (and overflow)
+MAX_WEIGHT = 1e3          # <WeightSE3> rho_t, rho_r: positive; larger ones turn a Range step into thousands of steps
+
+
+def _coordinate(el, name: str, default: float | None, file: str) -> float:
+    """attr_float of a position, angle or limit: at most MAX_NUMBER in size."""
+    v = attr_float(el, name, default, file=file)
+    if not abs(v) <= MAX_NUMBER:
+        raise FormatError(f"attribute '{name}': expected a number of at most {MAX_NUMBER:g} in size, found {v:g}",
+                          file=file, line=el.sourceline, element=tag(el))
+    return v
 
 
 def _entity(el, kind: str, file: str) -> EntitySpec:
     attr = "robot" if kind == "robot" else "obstacle"
     path = attr_str(el, attr, file=file)
     scale = attr_float(el, "scale", 1.0, file=file)
-    if scale <= 0:
-        raise FormatError(f"attribute 'scale': expected a positive number, found {scale}", file=file,
-                          line=el.sourceline, element=tag(el))
+    if not 0 < scale <= MAX_NUMBER:
+        raise FormatError(f"attribute 'scale': expected a positive number of at most {MAX_NUMBER:g}, found {scale:g}",
+                          file=file, line=el.sourceline, element=tag(el))
     home = (0.0,) * 7
     limits: dict[str, tuple[float, float]] = {}
     weight = (1.0, 1.0)
@@ -93,15 +104,22 @@ def _entity(el, kind: str, file: str) -> EntitySpec:
     for c in children(el):
         t = c.tag
         if t == "Home":
-            home = tuple(attr_float(c, k, 0.0, file=file) for k in _HOME_KEYS)
+            home = tuple(_coordinate(c, k, 0.0, file) for k in _HOME_KEYS)
         elif t == "Limits":
             axis = (c.get("name") or "").strip()
             if axis in ("X", "Y", "Z"):
-                lo = attr_float(c, "min", None, file=file)
-                hi = attr_float(c, "max", None, file=file)
+                lo = _coordinate(c, "min", None, file)
+                hi = _coordinate(c, "max", None, file)
+                if lo > hi:
+                    raise FormatError(f"limits of {axis}: min {lo:g} above max {hi:g}", file=file, line=c.sourceline,
+                                      element="Limits")
                 limits[axis] = (lo, hi)
         elif t == "WeightSE3":
             weight = (attr_float(c, "rho_t", 1.0, file=file), attr_float(c, "rho_r", 1.0, file=file))
+            for key, w in zip(("rho_t", "rho_r"), weight):
+                if not 0.0 < w <= MAX_WEIGHT:
+                    raise FormatError(f"attribute '{key}': a weight of the SE3 metric must be in (0, {MAX_WEIGHT:g}], "
+                                      f"found {w:g}", file=file, line=c.sourceline, element="WeightSE3")
         elif t == "KauthamName":
             name = attr_str(c, "name", file=file)
         elif t == "Collision":

@@ -61,6 +61,10 @@ class UrdfSpec:
     joints: tuple[JointSpec, ...]
 
 
+MAX_NUMBER = 1e6      # metres, radians, scale factors: anything larger in a URDF is a mistake (and overflows)
+JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
+
+
 def _vec(el, name: str, default: tuple[float, ...], file: str) -> tuple[float, ...]:
     text = el.get(name) if el is not None else None
     if text is None or not text.strip():
@@ -76,7 +80,20 @@ def _vec(el, name: str, default: tuple[float, ...], file: str) -> tuple[float, .
         except ValueError:
             raise ModelError(f"attribute '{name}': expected a number, found {p!r}", file=file,
                              line=el.sourceline, element=tag(el)) from None
+        if not abs(out[-1]) <= MAX_NUMBER:          # also NaN
+            raise ModelError(f"attribute '{name}': expected finite numbers of at most {MAX_NUMBER:g} in size, "
+                             f"found {text!r}", file=file, line=el.sourceline, element=tag(el))
     return tuple(out)
+
+
+def _number(el, name: str, default: float | None, file: str, *, positive: bool = False) -> float:
+    """attr_float, at most MAX_NUMBER in size, and > 0 when `positive` (a size)."""
+    v = attr_float(el, name, default, file=file)
+    if not abs(v) <= MAX_NUMBER or (positive and not v > 0):
+        want = "a positive number" if positive else "a number"
+        raise ModelError(f"attribute '{name}': expected {want} of at most {MAX_NUMBER:g}, found {v:g}", file=file,
+                         line=el.sourceline, element=tag(el))
+    return v
 
 
 def _geometry(el, file: str) -> GeometrySpec | None:
@@ -94,19 +111,25 @@ def _geometry(el, file: str) -> GeometrySpec | None:
         fn = (s.get("filename") or "").strip()
         if not fn:
             raise ModelError("<mesh> without a filename", file=file, line=s.sourceline, element="mesh")
-        return GeometrySpec("mesh", (), fn, _vec(s, "scale", (1.0, 1.0, 1.0), file), xyz, rpy,
-                            s.sourceline)
+        scale = _vec(s, "scale", (1.0, 1.0, 1.0), file)
+        if 0.0 in scale:
+            raise ModelError(f"attribute 'scale': a mesh scaled by 0 is flat, found {s.get('scale')!r}", file=file,
+                             line=s.sourceline, element="mesh")
+        return GeometrySpec("mesh", (), fn, scale, xyz, rpy, s.sourceline)
     if s.tag == "box":
         if not (s.get("size") or "").strip():
             _missing(s, "size", file)
-        return GeometrySpec("box", _vec(s, "size", (0.0, 0.0, 0.0), file), None, (1.0, 1.0, 1.0),
-                            xyz, rpy, s.sourceline)
+        size = _vec(s, "size", (0.0, 0.0, 0.0), file)
+        if not min(size) > 0:
+            raise ModelError(f"attribute 'size': a box needs three positive sizes, found {s.get('size')!r}",
+                             file=file, line=s.sourceline, element="box")
+        return GeometrySpec("box", size, None, (1.0, 1.0, 1.0), xyz, rpy, s.sourceline)
     if s.tag == "cylinder":
-        return GeometrySpec("cylinder", (attr_float(s, "radius", None, file=file),
-                                         attr_float(s, "length", None, file=file)),
+        return GeometrySpec("cylinder", (_number(s, "radius", None, file, positive=True),
+                                         _number(s, "length", None, file, positive=True)),
                             None, (1.0, 1.0, 1.0), xyz, rpy, s.sourceline)
     if s.tag == "sphere":
-        return GeometrySpec("sphere", (attr_float(s, "radius", None, file=file),), None,
+        return GeometrySpec("sphere", (_number(s, "radius", None, file, positive=True),), None,
                             (1.0, 1.0, 1.0), xyz, rpy, s.sourceline)
     raise ModelError(f"unsupported geometry <{s.tag}> (expected mesh, box, cylinder or sphere)",
                      file=file, line=s.sourceline, element=s.tag)
@@ -121,6 +144,9 @@ def _joint(el, file: str) -> JointSpec:
     jtype = (el.get("type") or "").strip()
     if not jtype:
         raise ModelError(f"joint '{name}' has no type", file=file, line=el.sourceline, element="joint")
+    if jtype not in JOINT_TYPES:
+        raise ModelError(f"joint '{name}' has type {jtype!r}; Kautham reads {', '.join(JOINT_TYPES)}", file=file,
+                         line=el.sourceline, element="joint")
     p, c = child(el, "parent"), child(el, "child")
     if p is None or c is None or not p.get("link") or not c.get("link"):
         raise ModelError(f"joint '{name}' needs <parent link> and <child link>", file=file,
@@ -128,15 +154,20 @@ def _joint(el, file: str) -> JointSpec:
     origin = child(el, "origin")
     axis = _vec(child(el, "axis"), "xyz", (1.0, 0.0, 0.0), file)
     lim = child(el, "limit")
-    lower = attr_float(lim, "lower", 0.0, file=file) if lim is not None else 0.0
-    upper = attr_float(lim, "upper", 0.0, file=file) if lim is not None else 0.0
+    lower = _number(lim, "lower", 0.0, file) if lim is not None else 0.0
+    upper = _number(lim, "upper", 0.0, file) if lim is not None else 0.0
+    if lower > upper and jtype in ("revolute", "prismatic"):
+        raise ModelError(f"joint '{name}': lower limit {lower:g} above the upper limit {upper:g}", file=file,
+                         line=lim.sourceline, element="limit")
     sc = child(el, "safety_controller")
     soft = None
     if sc is not None:
-        soft = (attr_float(sc, "soft_lower_limit", 0.0, file=file),
-                attr_float(sc, "soft_upper_limit", 0.0, file=file))
+        soft = (_number(sc, "soft_lower_limit", 0.0, file), _number(sc, "soft_upper_limit", 0.0, file))
+        if soft[0] > soft[1] and jtype in ("revolute", "prismatic"):
+            raise ModelError(f"joint '{name}': soft lower limit {soft[0]:g} above the soft upper limit {soft[1]:g}",
+                             file=file, line=sc.sourceline, element="safety_controller")
     w = child(el, "weight")
-    weight = attr_float(w, "value", 1.0, file=file) if w is not None else 1.0
+    weight = _number(w, "value", 1.0, file) if w is not None else 1.0
     return JointSpec(name, jtype, p.get("link").strip(), c.get("link").strip(),
                      _vec(origin, "xyz", (0.0, 0.0, 0.0), file), _vec(origin, "rpy", (0.0, 0.0, 0.0), file),
                      axis, lower, upper, soft, weight, el.sourceline)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from kauthpy.errors import PlannerError
 
 INF = math.inf
+MAX_TIME = 1e6      # seconds (11 days): OMPL's deadline overflows for huge limits and stops at once
 
 
 class KauthpyWarning(UserWarning):
@@ -74,7 +75,7 @@ def _bool(key, default, setter=None, doc="", only=None) -> ParamSpec:
 
 
 COMMON = (
-    _p("_Max Planning Time", 10.0, 0.0, INF, setter="time_limit", lo_open=True,
+    _p("_Max Planning Time", 10.0, 0.0, MAX_TIME, setter="time_limit", lo_open=True,
        doc="seconds given to the planner's solve"),
     _p("_Speed Factor", 1.0, 0.0, INF, doc="GUI animation speed; no planning effect"),
     _p("_Simplify Solution", 2.0, doc="0 none, 1 B-spline smoothing, any other value shortcut + smooth"),

@@ -9,7 +9,6 @@ PathGeometric.interpolate().
 from __future__ import annotations
 
 import contextlib
-import math
 import time
 import warnings
 from collections.abc import Mapping
@@ -20,7 +19,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from kauthpy.errors import PlannerError
-from kauthpy.motion.params import SAMPLER, KauthpyWarning, resolve_params, simplify_mode
+from kauthpy.motion.params import MAX_TIME, SAMPLER, KauthpyWarning, resolve_params, simplify_mode
 from kauthpy.motion.native import (BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, row_table, run_native,
                                    uniform_box)
 from kauthpy.motion.problem import MotionProblem
@@ -36,6 +35,7 @@ from kauthpy.motion.space import (CheckCounter, EdgeResolution, Layout, MotionCh
                                   edge_resolution, ompl_validity_fn, path_length)
 
 BACKENDS = ("auto", "python", "native")
+MIN_RANGE = 1e-9    # of the space's extent: OMPL refuses edge resolutions below its double epsilon
 _STATUS = {
     "EXACT_SOLUTION": MotionStatus.EXACT,
     "APPROXIMATE_SOLUTION": MotionStatus.APPROXIMATE,
@@ -134,8 +134,9 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     entry = get_planner(planner)
     p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
     limit = float(p["_Max Planning Time"] if time_limit is None else time_limit)
-    if not (limit > 0 and math.isfinite(limit)):
-        raise PlannerError(f"time limit must be a positive number of seconds, got {time_limit!r}")
+    if not 0 < limit <= MAX_TIME:
+        raise PlannerError(f"time limit must be a positive number of seconds up to {MAX_TIME:g}, got "
+                           f"{limit if time_limit is None else time_limit!r}")
     if box_sampling not in ("refuse", "allow"):
         raise PlannerError(f"box_sampling must be 'refuse' or 'allow', got {box_sampling!r}")
     if backend not in BACKENDS:
@@ -157,6 +158,10 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     if not layout.weights_uniform:
         notes.append("non-uniform joint weights: kauthpy's metric uses them, OMPL's C++ side "
                      "(simplifier, C++ planners) cannot")
+    rng_value = float(p.get("Range") or 0.0)
+    if 0 < rng_value < MIN_RANGE * layout.max_extent:
+        raise PlannerError(f"{planner}: Range {rng_value:g} is too small for this space (its extent is "
+                           f"{layout.max_extent:g}; at least {MIN_RANGE:g} of it, {MIN_RANGE * layout.max_extent:g})")
     osp = OmplSpace(layout)
     res = edge_resolution(layout, mode=resolution, range_value=p.get("Range"), range_rule=entry.range_rule)
     leaf_lengths = osp.apply_resolution(res)

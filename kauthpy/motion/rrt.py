@@ -121,8 +121,8 @@ class RRTConnect(PyPlanner):
                 tgi_start = not tgi_start
             else:
                 xmotion, xtree = m, not grow_start
-            while gsc == ADVANCED:
-                gsc, m = self._grow(other, tgi_start, r)
+            while gsc == ADVANCED and not ptc():     # OMPL does not look at ptc here: a long connect
+                gsc, m = self._grow(other, tgi_start, r)    # (big space, small Range) ran past the limit
                 if gsc != TRAPPED:
                     xmotion, xtree = m, not grow_start
             if gsc == REACHED:

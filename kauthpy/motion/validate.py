@@ -54,6 +54,15 @@ def _leaf_lengths(layout: Layout, resolution) -> tuple[np.ndarray, float]:
     return lengths, total
 
 
+def edge_segments(layout: Layout, P: np.ndarray, lengths: np.ndarray, refine: int = 1) -> list[int]:
+    """Per edge of the rows P, the segments its interior is checked in (0 when an end is not finite or
+    out of bounds: that end fails already, and its distance may be 1e308)."""
+    inside = np.isfinite(P).all(axis=1) & layout.in_bounds(P)
+    steps = lengths.tolist()
+    return [layout.segment_count(P[i], P[i + 1], steps) * refine if inside[i] and inside[i + 1] else 0
+            for i in range(len(P) - 1)]
+
+
 def validate_path(problem: MotionProblem, path, resolution=None, *, refine: int = 1) -> list[PathFailure]:
     """Failures of a path of conf rows (empty list = valid).
 
@@ -81,14 +90,10 @@ def validate_path(problem: MotionProblem, path, resolution=None, *, refine: int 
             failures.append(PathFailure(where[k][0], where[k][1], reason))
 
     check(P, [(i, 0.0) for i in range(len(P))])
-    for i in range(len(P) - 1):
-        a, b = P[i], P[i + 1]
-        if not (np.isfinite(a).all() and np.isfinite(b).all()):
-            continue
-        n = layout.segment_count(a, b, lengths.tolist()) * refine
+    for i, n in enumerate(edge_segments(layout, P, lengths, refine)):
         if n < 2:
             continue
         ts = np.arange(1, n) / n
-        check(layout.interpolate(a, b, ts), [(i, float(t)) for t in ts])
+        check(layout.interpolate(P[i], P[i + 1], ts), [(i, float(t)) for t in ts])
     failures.sort(key=lambda f: (f.index, f.t))
     return failures

@@ -373,14 +373,11 @@ def _jump(problem: Problem, a: tuple[Flags, np.ndarray], b: tuple[Flags, np.ndar
 
 def _samples(mp, rows: np.ndarray, res) -> int:
     from ..motion.space import Layout
-    from ..motion.validate import _leaf_lengths
+    from ..motion.validate import _leaf_lengths, edge_segments
 
     layout = Layout(mp.robots)
     lengths, _ = _leaf_lengths(layout, res)
-    n = len(rows)
-    for i in range(len(rows) - 1):
-        n += max(layout.segment_count(rows[i], rows[i + 1], lengths.tolist()) - 1, 0)
-    return n
+    return len(rows) + sum(max(n - 1, 0) for n in edge_segments(layout, np.asarray(rows, float), lengths))
 
 
 def _sample(mp, rows: np.ndarray, f) -> np.ndarray:

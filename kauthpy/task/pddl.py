@@ -405,7 +405,27 @@ class _Builder:
             file=self.file, line=tree.meta.line)
 
 
+MAX_NESTING = 100   # parentheses deeper than this are refused: no real domain needs them, and the
+                    # recursive steps after parsing (building, checking, grounding) would overflow
+
+
+def _nesting(text: str, file: str | None) -> None:
+    """FormatError at the first parenthesis nested deeper than MAX_NESTING (comments skipped)."""
+    depth, line = 0, 1
+    for raw in text.splitlines():
+        code = raw.split(";", 1)[0]
+        for ch in code:
+            if ch == "(":
+                depth += 1
+                if depth > MAX_NESTING:
+                    raise FormatError(f"parentheses nested more than {MAX_NESTING} deep", file=file, line=line)
+            elif ch == ")":
+                depth -= 1
+        line += 1
+
+
 def _parse(text: str, start: str, file: str | None) -> Tree:
+    _nesting(text, file)
     try:
         return _parser().parse(text, start=start)
     except UnexpectedInput as err:

@@ -13,7 +13,8 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_models, add_seed
+from ...formats.benchmark_xml import MAX_RUNS
+from ..options import add_models, add_seed, check_seconds
 
 
 def add_arguments(p) -> None:
@@ -59,10 +60,9 @@ def _check(args) -> None:
         raise KauthpyError(f"--jobs must be at least 1, found {args.jobs}")
     if args.scheduler and args.jobs != 1:
         raise KauthpyError("--jobs and --scheduler exclude each other (the cluster decides)")
-    if args.runs is not None and args.runs < 1:
-        raise KauthpyError(f"--runs must be at least 1, found {args.runs}")
-    if args.max_time is not None and not args.max_time > 0:
-        raise KauthpyError(f"--max-time must be a positive number of seconds, found {args.max_time}")
+    if args.runs is not None and not 1 <= args.runs <= MAX_RUNS:
+        raise KauthpyError(f"--runs must be from 1 to {MAX_RUNS}, found {args.runs}")
+    check_seconds(args.max_time, "--max-time")
 
 
 def run(args) -> int:

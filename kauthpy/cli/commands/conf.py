@@ -30,8 +30,13 @@ def _vectors(args) -> list[tuple[str, list[float]]]:
         raise KauthpyError(f"{path}: a controls file (one vector a line) expected, found a directory")
     if not path.is_file():
         raise KauthpyError(f"{path}: controls file not found")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise KauthpyError(f"{path}: a text file of control vectors expected, found bytes that are not UTF-8 "
+                           f"({exc.reason} at byte {exc.start})") from None
     out = []
-    for n, line in enumerate(path.read_text().splitlines(), 1):
+    for n, line in enumerate(text.splitlines(), 1):
         if line.strip() and not line.lstrip().startswith("#"):
             out.append((f"{path}:{n}", parse_vector(line, f"{path}:{n}")))
     if not out:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import add_json, add_models, add_seed, output_file, parse_params
+from ..options import add_json, add_models, add_seed, check_seconds, output_file, parse_params
 
 
 def add_arguments(p) -> None:
@@ -40,10 +40,11 @@ def run(args) -> int:
     from ...model.problem import load_problem
     from ...planning import plan
 
-    out = output_file(args.output, args.force)
-    picture = output_file(args.picture, args.force)
-    if args.time is not None and not args.time > 0:
-        raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
+    out = output_file(args.output, args.force, (args.problem,))
+    picture = output_file(args.picture, args.force, (args.problem,))
+    if out is not None and picture is not None and out.absolute() == picture.absolute():
+        raise KauthpyError(f"-o and --picture name the same file {out}")
+    check_seconds(args.time, "--time")
     problem = load_problem(args.problem, tuple(args.models))
     for w in problem.warnings:
         print(f"warning: {w}", file=__import__("sys").stderr)

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, add_seed, output_file, parse_params
+from ..options import add_json, add_models, add_seed, check_seconds, output_file, parse_params
 
 
 def add_arguments(p) -> None:
@@ -47,11 +47,9 @@ def add_arguments(p) -> None:
 
 
 def _check_args(args) -> Path | None:
-    out = output_file(args.output, args.force)
-    if args.time is not None and not args.time > 0:
-        raise KauthpyError(f"--time must be a positive number of seconds, found {args.time}")
-    if not args.budget > 0:
-        raise KauthpyError(f"--budget must be a positive number of seconds, found {args.budget}")
+    out = output_file(args.output, args.force, (args.tampconfig,))
+    check_seconds(args.time, "--time")
+    check_seconds(args.budget, "--budget")
     if args.replans < 0:
         raise KauthpyError(f"--replans must be 0 or more, found {args.replans}")
     return out
