@@ -111,8 +111,11 @@ def planner_params(problem: Problem) -> dict[str, str]:
 
 def plan(problem: Problem, *, planner: str | None = None, params: dict | None = None,
          time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
-         world: PybulletWorld | None = None, init_controls=None, goal_controls=None) -> PlanOutcome:
-    """Solve the problem's query (or the given one) and re-validate the path independently."""
+         world: PybulletWorld | None = None, init_controls=None, goal_controls=None,
+         time_cap: float | None = None) -> PlanOutcome:
+    """Solve the problem's query (or the given one) and re-validate the path independently.
+
+    time_cap: at most these seconds, whatever the time limit (a TAMP run's remaining budget)."""
     own = world is None
     world = world or PybulletWorld(problem)
     try:
@@ -123,6 +126,10 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
         if params:
             resolve_params(name, params, strict=True)   # user overrides: unknown keys are errors
             merged.update(params)
+        if time_cap is not None:
+            limit = time_limit if time_limit is not None else float(
+                resolve_params(name, merged, strict=False)["_Max Planning Time"])
+            time_limit = min(limit, time_cap)
         result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
         failures = []
         if result.path is not None and len(result.path):

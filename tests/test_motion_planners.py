@@ -266,3 +266,39 @@ def test_narrow_passage_all_control_set_planners(name):
     r = solve(p, name, params, seed=7)
     check_solution(p, r)
     assert math.isfinite(r.length)
+
+
+def test_path_simplification_stops_at_its_time_limit():
+    """simplify_max (OMPL's simplifyMax has no time limit) stops between steps once its time is up."""
+    from kauthpy.motion import simplify
+
+    calls = []
+
+    class Slow:                                  # a simplifier whose every step takes 20 ms
+        def __getattr__(self, name):
+            def step(path, *args):
+                calls.append(name)
+                import time as _t
+                _t.sleep(0.02)
+                return True
+            return step
+
+    g = simplify.GuardedSimplifier.__new__(simplify.GuardedSimplifier)
+    g.ps, g.stats = Slow(), simplify.SimplifyStats()
+    g.valid = lambda path: True
+
+    class Path3:
+        def getStateCount(self):
+            return 3
+
+        def length(self):
+            return 1.0
+
+    import ompl.geometric as og_
+    real = og_.PathGeometric
+    og_.PathGeometric = lambda p: p               # guarded() copies the path: nothing to copy here
+    try:
+        g.simplify_max(Path3(), time_limit=0.1)
+    finally:
+        og_.PathGeometric = real
+    assert g.stats.timed_out and 3 <= len(calls) <= 12

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 import shutil
 import textwrap
+import time
 from pathlib import Path
 
 import numpy as np
@@ -160,6 +161,17 @@ def service():
     s.begin_step(WorldState({}, {}, (0.5, 0.15, 0.0), str(BLOCK / "controls" / "base.cntr")))
     yield s
     s.close()
+
+
+def test_no_query_plans_past_the_runs_deadline(service):
+    """A run's time budget caps every motion query: past the deadline a query fails at once."""
+    arm = BLOCK / "controls" / "arm_A.cntr"
+    service.deadline = time.perf_counter() - 1.0
+    t0 = time.perf_counter()
+    m = service.plan((0.5, 0.5, 1.0), control_file=arm, init_controls=(0, 0, 1))
+    assert not m.solved and "budget" in m.message and time.perf_counter() - t0 < 1.0
+    service.deadline = time.perf_counter() + 60.0
+    assert service.plan((0.5, 0.5, 1.0), control_file=arm, init_controls=(0, 0, 1)).solved
 
 
 def test_service_plans_swaps_control_files_and_reexpresses_the_current_state(service):

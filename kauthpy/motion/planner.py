@@ -279,7 +279,8 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
             if status is MotionStatus.EXACT:
                 result["status"] = MotionStatus.UNKNOWN
             return MotionResult(path=_empty(dim), **result)
-        return _finish(og.PathGeometric(ss.getSolutionPath()), ss, p, layout, osp, counter, checker, stats, result)
+        return _finish(og.PathGeometric(ss.getSolutionPath()), ss, p, layout, osp, counter, checker, stats, result,
+                       limit)
     finally:
         osp.si.clearValidStateSamplerAllocator()
         if isinstance(planner_obj, PyPlanner):
@@ -287,16 +288,18 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         ss.clear()
 
 
-def _finish(path, ss, p, layout, osp, counter, checker, stats, result) -> MotionResult:
+def _finish(path, ss, p, layout, osp, counter, checker, stats, result, limit: float) -> MotionResult:
     """Simplify (Kautham's `_Simplify Solution`) and interpolate an exact solution path."""
     raw = _rows(osp, path)
     mode = simplify_mode(p["_Simplify Solution"])
     calls0 = counter.calls
     t0 = time.perf_counter()
-    sst = simplify_path(mode, ss.getPathSimplifier(), path, osp, checker)
+    sst = simplify_path(mode, ss.getPathSimplifier(), path, osp, checker, time_limit=limit)
     simplify_time = time.perf_counter() - t0 if mode != "none" else 0.0
     stats.update(simplify_checks=counter.calls - calls0, simplify_steps=sst.primitives,
                  simplify_undone=sst.reverted)
+    if sst.timed_out:
+        result["notes"] = (*result.get("notes", ()), f"path simplification stopped at the time limit ({limit:g} s)")
     path.interpolate()
     final = _rows(osp, path)
     return MotionResult(raw_path=raw, raw_length=path_length(layout, raw), path=final,
@@ -326,7 +329,7 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
     path = og.PathGeometric(osp.si)
     for q in out.path:
         path.append(osp.state(q))
-    return _finish(path, ss, p, layout, osp, counter, checker, stats, result)
+    return _finish(path, ss, p, layout, osp, counter, checker, stats, result, limit)
 
 
 def _effective_params(entry: PlannerEntry, p: dict, planner_obj) -> dict:

@@ -16,6 +16,8 @@ so the guard does not check a second time the shortcut OMPL has just checked.
 
 from __future__ import annotations
 
+import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,6 +38,7 @@ class SimplifyStats:
 
     primitives: int = 0
     reverted: int = 0
+    timed_out: bool = False      # simplify_max stopped at its time limit
 
 
 class _RecordingValidator(ob.MotionValidator):
@@ -104,30 +107,42 @@ class GuardedSimplifier:
         """Kautham mode 1: smoothBSpline(path, 5)."""
         self.guarded(lambda p: self.ps.smoothBSpline(p, steps), path)
 
-    def simplify_max(self, path: og.PathGeometric) -> None:
-        """Kautham mode 2: SimpleSetup::simplifySolution() = PathSimplifier::simplifyMax, guarded."""
+    def simplify_max(self, path: og.PathGeometric, time_limit: float | None = None) -> None:
+        """Kautham mode 2: SimpleSetup::simplifySolution() = PathSimplifier::simplifyMax, guarded; with a
+        time limit it stops between two steps once that much time has passed (OMPL's has none)."""
         if path.getStateCount() < 3:
             return
         ps = self.ps
         forever = ob.plannerNonTerminatingCondition()
+        deadline = math.inf if time_limit is None else time.perf_counter() + time_limit
+
+        def more() -> bool:
+            if time.perf_counter() < deadline:
+                return True
+            self.stats.timed_out = True
+            return False
+
         try_more = True
-        while try_more:
+        while try_more and more():
             for _ in range(MAX_METRIC_ROUNDS + 1):
                 shortcut = self.guarded(ps.partialShortcutPath, path)
-                better_goal = self.guarded(lambda p: ps.findBetterGoal(p, forever), path)
-                if not (shortcut or better_goal):
+                better_goal = more() and self.guarded(lambda p: ps.findBetterGoal(p, forever), path)
+                if not (shortcut or better_goal) or not more():
                     break
+            if not more():
+                break
             self.guarded(lambda p: ps.smoothBSpline(p, 3, p.length() / 100.0), path)
-            try_more = self.guarded(ps.reduceVertices, path)
-            self.guarded(ps.collapseCloseVertices, path)
+            try_more = more() and self.guarded(ps.reduceVertices, path)
+            if more():
+                self.guarded(ps.collapseCloseVertices, path)
             rounds = 0
-            while try_more and rounds < MAX_REDUCE_ROUNDS:
+            while try_more and rounds < MAX_REDUCE_ROUNDS and more():
                 rounds += 1
                 try_more = self.guarded(ps.reduceVertices, path)
 
 
 def simplify_path(mode: str, ps: og.PathSimplifier, path: og.PathGeometric, osp: OmplSpace,
-                  checker: MotionChecker, *, checked: bool = True) -> SimplifyStats:
+                  checker: MotionChecker, *, checked: bool = True, time_limit: float | None = None) -> SimplifyStats:
     """Apply Kautham's simplification mode ('none' | 'bspline' | 'simplify') to path in place.
 
     checked: the planner already checked every motion of `path` with `checker`, so the guard does not
@@ -137,7 +152,7 @@ def simplify_path(mode: str, ps: og.PathSimplifier, path: og.PathGeometric, osp:
     g = GuardedSimplifier(ps, osp, checker)
     if checked:
         g.trust(path)
-    step = {"bspline": g.bspline, "simplify": g.simplify_max}.get(mode)
+    step = {"bspline": g.bspline, "simplify": lambda p: g.simplify_max(p, time_limit)}.get(mode)
     if step is None:
         return g.stats
     si = osp.si

@@ -36,6 +36,7 @@ from ..model.se3 import axis_angle_from_quat, axis_angle_quat, matrix_to_quat, p
 from .protocol import Controls, Motion, WorldState
 
 log = logging.getLogger("kauthpy.tamp")
+MIN_QUERY_TIME = 0.01   # seconds a query needs at least; with less of the run's budget left it fails at once
 
 Flags = tuple[bool, ...]
 
@@ -228,6 +229,7 @@ class KauthpyMotionService:
         self.planner = planner
         self.params = dict(params or {})
         self.time_limit = time_limit
+        self.deadline: float | None = None      # perf_counter time no query may plan past (a run's budget)
         self.resolution = resolution
         self.retries = retries                  # a path that fails the independent re-validation: plan again
         self.timeout_retries = timeout_retries  # no exact solution in time: plan again (another seed)
@@ -439,10 +441,14 @@ class KauthpyMotionService:
                 return self._fail(cf, seed, t0, f"the {what} is in collision: {describe_collision(world, row)}")
         failures = 0
         while True:
+            cap = None if self.deadline is None else self.deadline - time.perf_counter()
+            if cap is not None and cap < MIN_QUERY_TIME:
+                return self._fail(cf, seed, t0, "the run's time budget is exhausted")
             try:
                 outcome = plan(self.problem, planner=self.planner, params=self.params or None,
                                time_limit=time_limit if time_limit is not None else self.time_limit, seed=seed,
-                               resolution=self.resolution, world=world, init_controls=init, goal_controls=goal)
+                               resolution=self.resolution, world=world, init_controls=init, goal_controls=goal,
+                               time_cap=cap)
             except QueryError as exc:
                 return self._fail(cf, seed, t0, exc.message)
             r = outcome.result

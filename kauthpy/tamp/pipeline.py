@@ -530,6 +530,8 @@ class _Pipeline:
 
     def run(self) -> TampResult:
         res = self.result
+        if self.time_budget is not None:          # no motion query plans past the budget either
+            self.service.deadline = self.t0 + self.time_budget
         world0 = initial_world(self.s.config, self.s.kproblem)
         self.service.set_control_file(world0.control_file)
         conf0 = self.s.kproblem.robot_controls.conf(
