@@ -194,6 +194,8 @@ def test_unexpected_end_and_characters(tmp_path):
     ("(define (domain d) (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p obj)))",
      2, "undeclared object or constant 'obj'"),
     ("(define (domain d) (:predicates (p ?x) \n (p ?y)))", 2, "declared twice"),
+    ("(define (domain d) (:requirements :strips :teleportation)\n (:predicates (p)))", 1,
+     "unknown requirement :teleportation"),
 ])
 def test_semantic_errors_name_file_and_line(tmp_path, text, line, words):
     err = syntax_error(tmp_path, text)
@@ -212,6 +214,11 @@ def test_semantic_errors_name_file_and_line(tmp_path, text, line, words):
     ("(define (problem p) (:domain bartender) (:objects x - wall)\n (:init))", "undeclared type 'wall'"),
     ("(define (problem p) (:domain other)\n (:init))", "is for domain 'other'"),
     ("(define (problem p) (:domain bartender)\n (:init) (:goal (at ?x)))", "variable ?x"),
+    ("(define (problem p) (:domain bartender) (:objects x - location)\n (:init))", "no (:goal"),
+    ("(define (problem p) (:domain bartender) (:objects x - location x - location)\n (:init) (:goal (at x)))",
+     "'x' is declared twice"),
+    ("(define (problem p) (:domain bartender) (:requirements :quantum)\n (:init) (:goal (and)))",
+     "unknown requirement :quantum"),
 ])
 def test_problem_semantic_errors(tmp_path, text, words):
     domain = parse_domain(BAR_DOMAIN, "bar.pddl")

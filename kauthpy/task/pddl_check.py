@@ -198,9 +198,25 @@ class _Checker:
             self.formula(f.body, scope, effect=effect)
 
 
+REQUIREMENTS = frozenset((
+    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl", ":durative-actions",
+    ":duration-inequalities", ":continuous-effects", ":derived-predicates", ":timed-initial-literals",
+    ":preferences", ":constraints", ":action-costs", ":goal-utilities", ":time"))   # PDDL 1.2 to 3.1
+
+
+def _requirements(requirements, file, line) -> None:
+    unknown = [r for r in requirements if r not in REQUIREMENTS]
+    if unknown:
+        raise FormatError(f"unknown requirement {unknown[0]} (PDDL names {', '.join(sorted(REQUIREMENTS))})",
+                          file=file, line=line or None)
+
+
 def check_domain(domain: Domain) -> Domain:
     """Check a parsed domain (types, names, arity, parameter types); return it with names resolved."""
     file = domain.file
+    _requirements(domain.requirements, file, domain.line)
     types = TypeHierarchy(domain)
     constants: dict[str, tuple[str, ...]] = {}
     for c in domain.constants:
@@ -270,14 +286,17 @@ def check_problem(problem: Problem, domain: Domain) -> Problem:
     if problem.domain_name != domain.name:
         raise FormatError(f"the problem is for domain {spelled(problem.domain_name)!r}, but the "
                           f"domain is {spelled(domain.name)!r}", file=file, line=problem.line or None)
+    _requirements(problem.requirements, file, problem.line)
     types = TypeHierarchy(domain)
     types.file = file
     objects = {c.name: c.types for c in domain.constants}
+    mine: set[str] = set()
     for o in problem.objects:
         types.check(o.type, o.line, f"object {spelled(o.name)}")
-        if o.name in objects and objects[o.name] != o.types:
+        if o.name in mine or (o.name in objects and objects[o.name] != o.types):
             raise FormatError(f"object {spelled(o.name)!r} is declared twice", file=file, line=o.line)
         objects[o.name] = o.types
+        mine.add(o.name)
     functions = {f.name: f for f in domain.functions}
     checker = _Checker(domain, types, objects, file)
     init = []
@@ -299,6 +318,8 @@ def check_problem(problem: Problem, domain: Domain) -> Problem:
             raise FormatError("expected an atom, (not atom), (= (f ...) value) or (at t atom) "
                               "in :init", file=file, line=getattr(lit, "line", None))
         init.append(el)
+    if problem.goal is None:
+        raise FormatError("the problem has no (:goal ...)", file=file, line=problem.line or None)
     goal = resolve(problem.goal, functions)
     checker.formula(goal, {})
     metric = problem.metric
