@@ -157,6 +157,19 @@ def test_check_finds_a_missing_plugin_a_bad_vector_and_an_unknown_object(scene, 
     assert "kthname='block9'>: block.xml has no obstacle called 'block9'" in err
 
 
+def test_check_names_entries_whose_robot_link_or_object_does_not_exist(scene, capsys):
+    text = (scene / CFG_NAME).read_text()
+    edit(scene / CFG_NAME, "<Obj>block1</Obj>\n      <Link>2</Link>", "<Obj>block7</Obj>\n      <Link>99</Link>")
+    first_rob = text.index("<Rob>0</Rob>")
+    (scene / CFG_NAME).write_text((scene / CFG_NAME).read_text()[:first_rob] + "<Rob>3</Rob>"
+                                  + (scene / CFG_NAME).read_text()[first_rob + len("<Rob>0</Rob>"):])
+    assert main(["check", str(scene / CFG_NAME)]) == 2
+    err = capsys.readouterr().err
+    assert "<Rob>3</Rob>: block.xml has 1 robot(s)" in err
+    assert "<Link>99</Link>: robot" in err and "<Obj>block7</Obj>: block.xml has no obstacle called 'block7'" in err
+    assert f"{CFG_NAME}:80 <Link>" in err
+
+
 def test_check_with_an_actions_folder(scene, tmp_path, capsys):
     mine = tmp_path / "mine"
     mine.mkdir()
