@@ -121,3 +121,9 @@ def test_a_query_outside_the_planning_space_is_named(tmp_path):
                        .replace('obstacle="models/', f'obstacle="{ROOT / "problems" / "models"}/'))
     for command in ("check", "plan"):
         one_error(run(command, problem), "query init is outside the planning space", "bar/X", "<Query>")
+
+
+def test_an_empty_output_name_and_a_missing_models_folder():
+    one_error(run("plan", EXAMPLE, "-o", ""), "output file name is empty")
+    r = run("plan", EXAMPLE, "--models", "/nonexistent/models")
+    assert r.returncode == 2 and "--models: not a directory" in r.stderr

@@ -8,9 +8,16 @@ from pathlib import Path
 from ..errors import KauthpyError
 
 
+def models_dir(text: str) -> str:
+    """A --models value: an existing directory (argparse type)."""
+    if not Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"not a directory: {text!r}")
+    return text
+
+
 def add_models(p: argparse.ArgumentParser) -> None:
     """--models DIR (repeatable): extra directories searched first for robots, obstacles and controls."""
-    p.add_argument("--models", action="append", default=[], metavar="DIR",
+    p.add_argument("--models", action="append", default=[], metavar="DIR", type=models_dir,
                    help="a models directory searched before the problem's own (repeatable)")
 
 
@@ -38,8 +45,10 @@ def add_seed(p: argparse.ArgumentParser, help: str) -> None:
 def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
     """The -o file, checked before any work: not a directory, its directory there, not there yet unless
     force, and none of the command's `inputs` (even with force)."""
-    if not path:
+    if path is None:
         return None
+    if not path.strip():
+        raise KauthpyError("an output file name is empty")
     out = Path(path)
     try:
         for given in inputs:
