@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -127,9 +128,11 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
             resolve_params(name, params, strict=True)   # user overrides: unknown keys are errors
             merged.update(params)
         if time_cap is not None:
-            limit = time_limit if time_limit is not None else float(
-                resolve_params(name, merged, strict=False)["_Max Planning Time"])
-            time_limit = min(limit, time_cap)
+            if time_limit is None:
+                with warnings.catch_warnings():        # solve() warns about the parameters, once
+                    warnings.simplefilter("ignore")
+                    time_limit = float(resolve_params(name, merged, strict=False)["_Max Planning Time"])
+            time_limit = min(time_limit, time_cap)
         result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
         failures = []
         if result.path is not None and len(result.path):
