@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import FormatError
-from .xmlio import (attr_bool, attr_float, attr_str, child, children, parse_xml, tag,
+from .xmlio import (attr_bool, attr_bounded, attr_float, attr_str, child, children, parse_xml, tag,
                     text_floats, to_float)
 
 
@@ -76,26 +76,13 @@ class ProblemSpec:
 
 
 _HOME_KEYS = ("X", "Y", "Z", "WX", "WY", "WZ", "TH")
-MAX_NUMBER = 1e6          # scales, Home coordinates, Limits: larger ones are mistakes (and overflow)
 MAX_WEIGHT = 1e3          # <WeightSE3> rho_t, rho_r: positive; larger ones turn a Range step into thousands of steps
-
-
-def _coordinate(el, name: str, default: float | None, file: str) -> float:
-    """attr_float of a position, angle or limit: at most MAX_NUMBER in size."""
-    v = attr_float(el, name, default, file=file)
-    if not abs(v) <= MAX_NUMBER:
-        raise FormatError(f"attribute '{name}': expected a number of at most {MAX_NUMBER:g} in size, found {v:g}",
-                          file=file, line=el.sourceline, element=tag(el))
-    return v
 
 
 def _entity(el, kind: str, file: str) -> EntitySpec:
     attr = "robot" if kind == "robot" else "obstacle"
     path = attr_str(el, attr, file=file)
-    scale = attr_float(el, "scale", 1.0, file=file)
-    if not 0 < scale <= MAX_NUMBER:
-        raise FormatError(f"attribute 'scale': expected a positive number of at most {MAX_NUMBER:g}, found {scale:g}",
-                          file=file, line=el.sourceline, element=tag(el))
+    scale = attr_bounded(el, "scale", 1.0, file=file, positive=True)
     home = (0.0,) * 7
     limits: dict[str, tuple[float, float]] = {}
     weight = (1.0, 1.0)
@@ -104,12 +91,12 @@ def _entity(el, kind: str, file: str) -> EntitySpec:
     for c in children(el):
         t = c.tag
         if t == "Home":
-            home = tuple(_coordinate(c, k, 0.0, file) for k in _HOME_KEYS)
+            home = tuple(attr_bounded(c, k, 0.0, file=file) for k in _HOME_KEYS)
         elif t == "Limits":
             axis = (c.get("name") or "").strip()
             if axis in ("X", "Y", "Z"):
-                lo = _coordinate(c, "min", None, file)
-                hi = _coordinate(c, "max", None, file)
+                lo = attr_bounded(c, "min", None, file=file)
+                hi = attr_bounded(c, "max", None, file=file)
                 if lo > hi:
                     raise FormatError(f"limits of {axis}: min {lo:g} above max {hi:g}", file=file, line=c.sourceline,
                                       element="Limits")

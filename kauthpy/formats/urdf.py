@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
-from .xmlio import attr_float, child, children, parse_xml, tag
+from .xmlio import MAX_NUMBER, attr_bounded, child, children, parse_xml, tag
 
 
 @dataclass(frozen=True)
@@ -61,7 +61,6 @@ class UrdfSpec:
     joints: tuple[JointSpec, ...]
 
 
-MAX_NUMBER = 1e6      # metres, radians, scale factors: anything larger in a URDF is a mistake (and overflows)
 JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
 
 
@@ -87,13 +86,7 @@ def _vec(el, name: str, default: tuple[float, ...], file: str) -> tuple[float, .
 
 
 def _number(el, name: str, default: float | None, file: str, *, positive: bool = False) -> float:
-    """attr_float, at most MAX_NUMBER in size, and > 0 when `positive` (a size)."""
-    v = attr_float(el, name, default, file=file)
-    if not abs(v) <= MAX_NUMBER or (positive and not v > 0):
-        want = "a positive number" if positive else "a number"
-        raise ModelError(f"attribute '{name}': expected {want} of at most {MAX_NUMBER:g}, found {v:g}", file=file,
-                         line=el.sourceline, element=tag(el))
-    return v
+    return attr_bounded(el, name, default, file=file, positive=positive, error=ModelError)
 
 
 def _geometry(el, file: str) -> GeometrySpec | None:

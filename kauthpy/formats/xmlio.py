@@ -101,6 +101,20 @@ def attr_float(el, name: str, default: float | None, *, file: str) -> float:
     return to_float(text.strip(), file=file, el=el, what=f"attribute '{name}'")
 
 
+MAX_NUMBER = 1e6   # lengths, angles, coordinates, scales in Kautham's files: larger ones are mistakes (and overflow)
+
+
+def attr_bounded(el, name: str, default: float | None, *, file: str, positive: bool = False,
+                 error: type = FormatError) -> float:
+    """attr_float at most MAX_NUMBER in size (and > 0 when `positive`); `error` names the file kind."""
+    v = attr_float(el, name, default, file=file)
+    if not abs(v) <= MAX_NUMBER or (positive and not v > 0):
+        want = "a positive number" if positive else "a number"
+        raise error(f"attribute '{name}': expected {want} of at most {MAX_NUMBER:g} in size, found {v:g}",
+                    file=file, line=el.sourceline, element=tag(el))
+    return v
+
+
 def attr_str(el, name: str, *, file: str, default: str | None = None) -> str:
     """Return attribute `name` as text; raise when it is required and absent or empty."""
     text = el.get(name)
