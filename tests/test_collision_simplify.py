@@ -141,6 +141,27 @@ def test_solid_parts_are_the_big_closed_convex_ones():
     assert len(rest.faces) == len(can.faces) + len(box.faces) + len(bowl.faces)
 
 
+def _triangle_set(mesh):
+    return {tuple(sorted(map(tuple, np.round(t, 12).tolist()))) for t in mesh.triangles}
+
+
+def test_solid_parts_keep_a_soup_of_loose_triangles_as_they_are():
+    """Thousands of one-triangle parts beside a solid come back as the rest, triangle for triangle;
+    an open part's hole is not filled (the rest is the mesh's own triangles)."""
+    drum = trimesh.creation.cylinder(radius=0.3, height=1.0, sections=40)
+    rng = np.random.default_rng(5)
+    corners = rng.random((3000, 1, 3)) * 2 + [1, 0, 0] + rng.normal(scale=0.01, size=(3000, 3, 3))
+    soup = trimesh.Trimesh(corners.reshape(-1, 3), np.arange(9000).reshape(-1, 3), process=False)
+    open_box = trimesh.creation.box([1.0, 1.0, 1.0])
+    open_box.update_faces(np.arange(len(open_box.faces)) != 0)      # one triangle missing
+    open_box.apply_translation([5, 0, 0])
+    mesh = trimesh.util.concatenate([soup, drum, open_box])
+    solids, rest = solid_parts(mesh)
+    assert len(solids) == 1 and len(solids[0][1].faces) == len(drum.faces)
+    assert len(rest.faces) == len(soup.faces) + len(open_box.faces)
+    assert _triangle_set(rest) == _triangle_set(soup) | _triangle_set(open_box)
+
+
 def test_a_moved_convex_part_moves_its_triangles_too(tmp_path):
     """set_obstacle_pose moves a convex part and the twin that decides inside-or-not together."""
     (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))

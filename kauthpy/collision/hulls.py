@@ -19,7 +19,7 @@ from ..geometry.meshes import load_mesh, primitive_mesh
 from ..model.robot import Geometry, Link
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
-CACHE_VERSION = "2"         # bump when the way pieces are computed changes
+CACHE_VERSION = "3"         # bump when the way pieces are computed changes
 TOLERANCE = 5e-4            # metres a convex piece may lose when simplified (the world adds them back)
 SIMPLIFY_MIN = 64           # pieces with more hull vertices than this are simplified
 _DEVIATION = "# kauthpy deviation "   # first line of a link's .obj: how much its pieces were simplified
@@ -177,11 +177,15 @@ def solid_parts(mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimes
     """The connected parts of an obstacle mesh that are big, closed and convex ((hull piece, part)
     each), and the other parts as one mesh (None if there are none): together, the mesh's triangles.
     The mesh itself is the rest when no part qualifies."""
+    welded, components = _components(mesh)
     solids, rest = [], []
-    for part in _parts(mesh):
+    for faces in components:
+        if len(faces) < SOLID_MIN_FACES:        # a small part is never solid: no mesh built for it
+            rest.append(faces)
+            continue
+        part = welded.submesh([faces], append=True)
         size = float(np.linalg.norm(np.ptp(part.vertices, axis=0)))
-        big = len(part.faces) >= SOLID_MIN_FACES and size >= SOLID_MIN_SIZE
-        piece = _hull(part) if big and part.is_watertight else None
+        piece = _hull(part) if size >= SOLID_MIN_SIZE and part.is_watertight else None
         if piece is not None and _planes(piece) is not None:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")     # trimesh divides by a zero volume of flat parts
@@ -189,12 +193,23 @@ def solid_parts(mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimes
             if volume > 0 and abs(own - volume) <= 1e-6 * volume:
                 solids.append((piece, part))
                 continue
-        rest.append(part)
+        rest.append(faces)
     if not solids or len(solids) > MAX_SOLIDS:
         return [], mesh
     if not rest:
         return solids, None
-    return solids, rest[0] if len(rest) == 1 else trimesh.util.concatenate(rest)
+    return solids, _gather(welded, rest)
+
+
+def _gather(mesh: trimesh.Trimesh, components: list[np.ndarray]) -> trimesh.Trimesh:
+    """One mesh of the given face groups, each with its own vertices in index order, one group after
+    the other (what concatenating their submeshes gives, without a mesh per group)."""
+    faces = np.concatenate(components)
+    group = np.repeat(np.arange(len(components)), [len(c) for c in components])
+    corners = mesh.faces[faces]
+    keys = np.column_stack([np.repeat(group, 3), corners.ravel()])
+    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+    return trimesh.Trimesh(mesh.vertices[unique[:, 1]], inverse.reshape(-1, 3), process=False)
 
 
 def _width(piece: Piece) -> float:
@@ -208,10 +223,20 @@ def _width(piece: Piece) -> float:
 
 def _parts(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     """Connected parts of a mesh after welding coincident vertices (as Kautham's FCL model does)."""
+    welded, components = _components(mesh)
+    parts = welded.submesh(components, only_watertight=False, repair=False) if components else []
+    return [m for m in parts if len(m.faces)] or [mesh]
+
+
+def _components(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, list[np.ndarray]]:
+    """The mesh with coincident vertices welded, and its connected parts as face index arrays."""
     welded = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
     welded.merge_vertices(merge_tex=True, merge_norm=True)
-    parts = [m for m in welded.split(only_watertight=False) if len(m.faces)]
-    return parts or [mesh]
+    if not len(welded.faces):
+        return welded, []
+    components = trimesh.graph.connected_components(
+        edges=welded.face_adjacency, nodes=np.arange(len(welded.faces)), min_len=1)
+    return welded, [np.asarray(c, np.int64) for c in components]
 
 
 def _hull(mesh: trimesh.Trimesh) -> Piece:
