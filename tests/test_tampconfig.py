@@ -95,7 +95,9 @@ def test_warehouse_can_move_and_pick():
     assert (pick.rob, pick.obj, pick.link) == (0, "can", 14)
     assert pick.pose == (3.7875, 5.1225, 0.78, 1.0, 0.0, 0.0, 0.0)
     assert list(pick.grasp_transf) == ["lateralgrasp1", "lateralgrasp2", "lateralgrasp3"]
-    assert pick.grasp_transf["lateralgrasp2"] == (-0.1434, -0.0330, 0.1090, 0.7162, 0.0613, 0.1010, 0.6879)
+    lateral = pick.grasp_transf["lateralgrasp2"]          # the quaternion normalized (its norm is 1.0002)
+    assert lateral == pytest.approx((-0.1434, -0.0330, 0.1090, 0.7162, 0.0613, 0.1010, 0.6879), abs=2e-4)
+    assert sum(v * v for v in lateral[3:]) == pytest.approx(1.0, abs=1e-12)
     assert pick.grasp_controls == {}           # commented out in the file
     assert pick.line_of("Grasptransf:lateralgrasp3") == pick.line + 13
     assert spec.resolve_control(pick.cont) == (WAREHOUSE / "controls" /
@@ -355,6 +357,7 @@ def test_missing_name_and_missing_sections(tmp_path):
     ("<Graspcontrols grasp='g'>0.1</Graspcontrols><Graspcontrols grasp='g'>0.2</Graspcontrols>",
      "two <Graspcontrols> with grasp 'g'"),
     ("<InitControls>0.1 <b/></InitControls>", "unexpected element <b>"),
+    ("<Grasptransf grasp='g'>1 2 3 0 0 0 0</Grasptransf>", "grasp 'g': the quaternion qx qy qz qw is zero"),
 ])
 def test_malformed_entry_children_name_file_and_line(tmp_path, child, message):
     p = write(tmp_path, minimal(f'<Pick robot="R" object="O" region="A">\n  {child}\n</Pick>'))
@@ -374,6 +377,40 @@ def test_malformed_initial_state(tmp_path):
     p = write(tmp_path, minimal(states='<Robot name="R">0.5</Robot>'))
     with pytest.raises(FormatError, match="missing attribute 'controlfile'"):
         parse_tampconfig(p)
+
+
+def test_an_initial_object_named_twice_is_an_error(tmp_path):
+    p = write(tmp_path, minimal(states='<Object name="A" kthname="a">1 2 3 0 0 1 0</Object>\n'
+                                       '<Object name="a" kthname="b">1 2 3 0 0 1 0</Object>'))
+    with pytest.raises(FormatError, match=r"<Object name='a'> appears twice in <Initial> \(lines 4 and 5\)"):
+        parse_tampconfig(p)
+
+
+def test_two_objects_on_one_obstacle_and_an_inverted_region(tmp_path):
+    p = write(tmp_path, minimal(
+        '<Place robot="R" object="A" region="T">\n  <Poseregion>2 1 0 1 0.8 0 0 1 0</Poseregion>\n</Place>',
+        states='<Object name="A" kthname="can">1 2 3 0 0 1 0</Object>\n'
+               '<Object name="B" kthname="can">1 2 3 0 0 1 0</Object>'))
+    issues = check_tampconfig(parse_tampconfig(p))
+    twin = [i for i in issues if "both name" in i.message]
+    assert len(twin) == 1 and twin[0].level == "error" and twin[0].line == 5
+    assert "<Object name='B'> and <Object name='A'> (line 4) both name the Kautham obstacle 'can'" in twin[0].message
+    region = [i for i in issues if "Poseregion" in i.message]
+    assert len(region) == 1 and region[0].level == "warning" and region[0].line == 8
+    assert "xmin 2 is above xmax 1; the region is read as [1, 2]" in region[0].message
+
+
+def test_grasp_quaternions_are_normalized(tmp_path):
+    p = write(tmp_path, minimal('<Pick robot="R" object="O" region="A">\n'
+                                "  <Grasptransf grasp='a'>0 0 0.1 0 0 0 2</Grasptransf>\n"
+                                "  <Grasptransf grasp='b'>0 0 0.1 0.7071 0 0 0.7071</Grasptransf>\n</Pick>"))
+    spec = parse_tampconfig(p)
+    tf = spec.entries[0].grasp_transf
+    assert tf["a"] == (0.0, 0.0, 0.1, 0.0, 0.0, 0.0, 1.0)
+    assert abs(sum(v * v for v in tf["b"][3:]) - 1.0) < 1e-12
+    assert [w for w in spec.warnings if "norm" in w] == [f"{p}:7: <Pick robot=\"R\" object=\"O\" region=\"A\"> "
+                                                         "<Grasptransf> grasp 'a': the quaternion's norm is 2, not 1; "
+                                                         "it is normalized"]
 
 
 def test_control_vector_that_does_not_fit_its_control_file(tmp_path):

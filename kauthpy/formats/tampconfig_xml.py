@@ -602,6 +602,10 @@ def _initial(states, file: str, warnings: list[str]):
             if key == "object":
                 name = _req_attr(c, "name", file)
                 kth = _req_attr(c, "kthname", file)
+                twin = next((o for o in objects if o.name.casefold() == name.casefold()), None)
+                if twin is not None:
+                    raise FormatError(f"<Object name={name!r}> appears twice in <Initial> (lines {twin.line} "
+                                      f"and {c.sourceline})", file=file, line=c.sourceline, element="Object")
                 pose = _el_numbers(c, file, 7, f"<Object name={name!r}> pose (x y z ax ay az angle)")
                 objects.append(InitialObject(name, kth, pose, c.sourceline))
             elif key == "robot":
@@ -618,7 +622,20 @@ _SINGLE = {"rob", "obj", "link", "cont", "initcontrols", "goalcontrols", "region
            "poseregion"}
 
 
-def _entry(el, file: str) -> ActionEntry:
+def _grasp_transform(values: tuple[float, ...], what: str, el, file: str,
+                     warnings: list[str]) -> tuple[float, ...]:
+    """x y z and the unit quaternion of a <Grasptransf> (a zero quaternion is an error)."""
+    norm = math.sqrt(sum(v * v for v in values[3:]))
+    if norm < 1e-9:
+        raise FormatError(f"{what}: the quaternion qx qy qz qw is zero (no rotation has it)", file=file,
+                          line=el.sourceline, element=tag(el))
+    if abs(norm - 1.0) > 1e-3:
+        warnings.append(f"{file}:{el.sourceline}: {what}: the quaternion's norm is {norm:g}, not 1; "
+                        "it is normalized")
+    return (*values[:3], *(v / norm for v in values[3:]))
+
+
+def _entry(el, file: str, warnings: list[str]) -> ActionEntry:
     label = "<" + tag(el) + "".join(f' {k}="{v}"' for k, v in el.attrib.items()) + ">"
     kw: dict[str, object] = {}
     lines: dict[str, int] = {}
@@ -662,9 +679,12 @@ def _entry(el, file: str) -> ActionEntry:
             if gid in store:
                 raise FormatError(f"{label}: two <{t}> with grasp {gid!r}", file=file, line=c.sourceline,
                                   element=t)
-            store[gid] = _el_numbers(c, file, 7 if key == "grasptransf" else None,
-                                     f"{what} grasp {gid!r}" + (" (x y z qx qy qz qw)"
-                                                                if key == "grasptransf" else ""))
+            shown = f"{what} grasp {gid!r}"
+            if key == "grasptransf":
+                store[gid] = _grasp_transform(_el_numbers(c, file, 7, f"{shown} (x y z qx qy qz qw)"),
+                                              shown, c, file, warnings)
+            else:
+                store[gid] = _el_numbers(c, file, None, shown)
             lines[f"{key}:{gid.casefold()}"] = c.sourceline
         else:
             extra.append(RawChild(t, (c.text or "") if not children(c) else
@@ -697,7 +717,7 @@ def parse_tampconfig(path: str | Path) -> TampConfigSpec:
     states = _one(root, "States", file, False)
     objects, robots = _initial(states, file, warnings) if states is not None else ((), ())
     actions = _one(root, "Actions", file, True)
-    entries = tuple(_entry(c, file) for c in children(actions))
+    entries = tuple(_entry(c, file, warnings) for c in children(actions))
     if not entries:
         warnings.append(f"{file}:{actions.sourceline}: <Actions> has no entries")
     for c in children(root):
@@ -769,8 +789,23 @@ def check_tampconfig(spec: TampConfigSpec) -> list[Issue]:
         if n is not None:
             issues.extend(_vector_issues(f"<Robot name={r.name!r}> controls", r.controls, n, path,
                                          file=file, line=r.line, element="Robot"))
+    owner: dict[str, InitialObject] = {}
+    for o in spec.objects:
+        first = owner.setdefault(o.kthname, o)
+        if first is not o:
+            issues.append(Issue.error(f"<Object name={o.name!r}> and <Object name={first.name!r}> (line "
+                                      f"{first.line}) both name the Kautham obstacle {o.kthname!r}; each "
+                                      "PDDL object needs an obstacle of its own", file=file, line=o.line,
+                                      element="Object"))
     seen: dict[tuple, ActionEntry] = {}
     for e in spec.entries:
+        region = e.pose_region
+        if region is not None and region.is_box:
+            for axis, (lo, hi) in (("x", region.x_range), ("y", region.y_range)):
+                if lo > hi:
+                    issues.append(Issue.warning(f"{e.label()} <Poseregion>: {axis}min {lo:g} is above "
+                                                f"{axis}max {hi:g}; the region is read as [{hi:g}, {lo:g}]",
+                                                file=file, line=e.line_of("poseregion"), element="Poseregion"))
         key = (action_key(e.tag), _folded(e.args))
         if key in seen:
             issues.append(Issue.warning(f"{e.label()} repeats the entry at line {seen[key].line}; the first "
