@@ -122,6 +122,33 @@ def test_bad_input_to_validate(tmp_path, capsys):
     assert "expected a number, found 'x'" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("name, message", [
+    ("object", "<Transfer> carries 'nosuch', which the problem has no obstacle for"),
+    ("link", "robot picker has no link 40 (its links are numbered 0 to "),
+    ("robot", "robot index 2 is out of range (the problem's robots are numbered 0 to 0)"),
+    ("width", "its Confs have 23 numbers; a Conf of this problem has "),
+])
+def test_a_task_file_that_does_not_fit_its_problem_is_bad_input(written, tmp_path, capsys, name, message):
+    """Exit 2 (bad input), not 1 (an invalid path): the file names what the problem lacks."""
+    confs = blocks(written)[0].confs[:3]
+    seg = {"object": [Segment("Transfer", confs, ("nosuch",), 0, 2)],
+           "link": [Segment("Transfer", confs, ("block1",), 0, 40)],
+           "robot": [Segment("Transfer", confs, ("block1",), 2, 2)],
+           "width": [Segment("Transit", confs), Segment("Transit", ((0.1,) * 23,))]}[name]
+    bad = rewrite(written, tmp_path / f"{name}.xml", seg)
+    assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") >= 1
+    assert all(e.mismatch for e in replay_file(bad, tampconfig=CFG).mismatched)
+
+
+def test_a_task_file_without_a_conf_is_valid_with_a_warning(written, tmp_path, capsys):
+    for name, segs, says in (("empty", [Segment("Transit", ())], "no block holds a Conf"),
+                             ("nothing", [], "the task file has no <Transit>, <Transfer> or <MultiTransfer>")):
+        assert main(["validate", str(rewrite(written, tmp_path / f"{name}.xml", segs)), "--tampconfig", str(CFG)]) == 0
+        assert f"warning: task file: {says}: nothing was replayed" in capsys.readouterr().out
+
+
 # --------------------------------------------------------------------------- Kautham's own task file
 
 @pytest.mark.skipif(not (WAREHOUSE / "taskfile_tampconfig_warehouse_can.xml").is_file(),

@@ -119,10 +119,12 @@ def physical_key(problem: Problem, flags: Flags, row) -> np.ndarray:
 def link_frame(problem: Problem, flags: Flags, row, robot: int, link: int) -> np.ndarray:
     """World 4x4 frame of Kautham link `link` of robot `robot` at a Conf row."""
     if not 0 <= robot < len(problem.robots):
-        raise QueryError(f"robot index {robot} is out of range (the problem has {len(problem.robots)} robots)")
+        raise QueryError(f"robot index {robot} is out of range (the problem's robots are numbered 0 to "
+                         f"{len(problem.robots) - 1})")
     model = problem.robots[robot].model
     if not 0 <= link < len(model.links):
-        raise QueryError(f"robot {problem.robots[robot].name} has no link {link} (it has {len(model.links)})")
+        raise QueryError(f"robot {problem.robots[robot].name} has no link {link} (its links are numbered 0 to "
+                         f"{len(model.links) - 1})")
     base, joints = robot_states(problem, flags, row)[robot]
     return model.link_transforms(pose_to_matrix(base), joints)[link]
 

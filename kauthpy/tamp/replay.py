@@ -49,6 +49,7 @@ class ReplayIssue:
     index: int | None = None    # Conf index (t == 0) or edge index -> index + 1 (0 < t < 1)
     t: float = 0.0
     message: str = ""
+    mismatch: bool = False      # the task file does not fit the problem (bad input, not a bad path)
 
     def where(self) -> str:
         """'block 3 (Transfer), edge 4-5 at t=0.25' and the like."""
@@ -107,6 +108,11 @@ class ReplayReport:
         return not self.errors
 
     @property
+    def mismatched(self) -> list[ReplayIssue]:
+        """The errors that say the task file does not fit the problem (unknown objects, links, widths)."""
+        return [i for i in self.errors if i.mismatch]
+
+    @property
     def samples(self) -> int:
         return sum(b.samples for b in self.blocks)
 
@@ -121,7 +127,7 @@ class ReplayReport:
         return {"file": self.file, "ok": self.ok, "resolution": self.resolution, "time": round(self.time, 4),
                 "samples": self.samples, "blocks": [b.to_dict() for b in self.blocks],
                 "errors": [dict(block=None if i.block is None else i.block + 1, kind=i.kind, where=i.where(),
-                                message=i.message) for i in self.errors],
+                                message=i.message, mismatch=i.mismatch) for i in self.errors],
                 "warnings": [dict(block=None if i.block is None else i.block + 1, kind=i.kind, where=i.where(),
                                   message=i.message) for i in self.warnings]}
 
@@ -211,7 +217,7 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
                        ("task file", ((o.name, o.pose) for o in task.initial_state))):
         for name, pose in items:
             if name not in names:
-                report.issues.append(ReplayIssue("error", "pose", None, message=(
+                report.issues.append(ReplayIssue("error", "pose", None, mismatch=True, message=(
                     f"the {src} places obstacle '{name}', which the problem does not have (known: "
                     f"{', '.join(sorted(names))})")))
                 continue
@@ -227,6 +233,10 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
                 continue
             if obj not in poses:
                 poses[obj] = np.concatenate([problem.obstacle(obj).home])
+    if not any(seg.confs for seg in task.segments):
+        report.issues.append(ReplayIssue("warning", "shape", None, message=(     # e.g. a goal true at the start
+            "no block holds a Conf: nothing was replayed" if task.segments else
+            "the task file has no <Transit>, <Transfer> or <MultiTransfer>: nothing was replayed")))
     prev: tuple[Flags, np.ndarray] | None = None
     prev_flags: Flags | None = None
     for b, seg in enumerate(task.segments):
@@ -246,8 +256,8 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         if flags is None or conf_width(problem, flags) != width:
             options = layouts_for_width(problem, width, prefer)
             if not options:
-                widths = sorted({conf_width(problem, f) for f in layouts_for_width_all(problem)})
-                report.issues.append(ReplayIssue("error", "shape", b, message=(
+                widths = sorted({conf_width(problem, f) for f in layouts_for_width_all(problem)} - {0})
+                report.issues.append(ReplayIssue("error", "shape", b, mismatch=True, message=(
                     f"its Confs have {width} numbers; a Conf of this problem has "
                     f"{' or '.join(map(str, widths))} (with or without the robots' bases)")))
                 rep.errors += 1
@@ -289,14 +299,14 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         if seg.kind != "Transit":
             for obj in seg.objects:
                 if obj not in poses:
-                    report.issues.append(ReplayIssue("error", "attach", b, 0, message=(
+                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, message=(
                         f"<{seg.kind}> carries '{obj}', which the problem has no obstacle for")))
                     rep.errors += 1
                     continue
                 try:
                     frame = link_frame(problem, flags, rows[0], seg.robot, seg.link)
                 except QueryError as exc:
-                    report.issues.append(ReplayIssue("error", "attach", b, 0, message=exc.message))
+                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, message=exc.message))
                     rep.errors += 1
                     continue
                 carried[obj] = (seg.robot, seg.link, np.linalg.inv(frame) @ _matrix(poses[obj]))

@@ -4,7 +4,9 @@ The problem comes from --problem, or from --tampconfig (which also gives the ini
 the control files whose layouts the Conf widths are matched against). A <Transfer> attaches its object
 at its first Conf and detaches it at its last, as Kautham's GUI does, so the held object is checked
 too. Exit 0 only when every block, every edge, every junction between blocks and every attachment is
-valid; 1 when something collides or leaves its bounds; 2 on bad input.
+valid; 1 when something collides or leaves its bounds; 2 on bad input, including a task file that
+does not fit its problem (an object, robot or link the problem lacks, Conf rows of no layout of its
+robots). A task file without a Conf is valid with a warning (a plan of no steps writes one).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import json
 import sys
 
-from ...errors import NoSolutionError
+from ...errors import KauthpyError, NoSolutionError
 from ..options import add_json, add_models
 
 
@@ -50,7 +52,8 @@ def run(args) -> int:
         print(report.summary())
     sys.stdout.flush()
     if not report.ok:
-        first = report.errors[0]
+        errors = report.mismatched or report.errors
         more = f" (and {len(report.errors) - 1} more)" if len(report.errors) > 1 else ""
-        raise InvalidTaskError(f"{args.taskfile}: {first}{more}")
+        error = KauthpyError if report.mismatched else InvalidTaskError
+        raise error(f"{args.taskfile}: {errors[0]}{more}")
     return 0
