@@ -109,6 +109,23 @@ def test_conf_controls_file(tmp_path, capsys):
     assert len(lines) == 2 and lines[0].endswith("collision-free") and "in collision" in lines[1]
 
 
+def test_conf_control_file_is_found_from_the_current_directory(tmp_path):
+    """--control-file is a path as typed (here relative to the working directory), else on the
+    problem's search path; a missing one is named, not the problem's <Controls>."""
+    cntr = tmp_path / "x_only.cntr"
+    cntr.write_text((ROOT / "controls" / "bar_planar.cntr").read_text().replace(
+        '<Control name="yaw"', '<Control name="x"'))
+    r = subprocess.run([sys.executable, "-m", "kauthpy.cli.main", "conf", str(EXAMPLE), "--controls",
+                        "0.2 0.5 0.25", "--control-file", "x_only.cntr"], capture_output=True, text=True,
+                       timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "<Control name='x'> repeats the name of the control at line 12" in r.stderr
+    missing = run("conf", EXAMPLE, "--controls", "0.2 0.5 0.25", "--control-file", tmp_path / "none.cntr")
+    assert missing.returncode == 2 and "Traceback" not in missing.stderr
+    assert f"{tmp_path / 'none.cntr'}: robot control file not found (searched: the current directory" in missing.stderr
+    assert "<Controls>" not in missing.stderr
+
+
 @pytest.mark.parametrize("vector, words", [
     ("0.2 0.5", "expected 3 values"),
     ("0.2 0.5 1.5", "outside [0, 1]"),

@@ -113,6 +113,20 @@ def test_the_unmodified_scene_loads(tmp_path):
                                atol=1e-7)
 
 
+def test_an_obstacle_attached_twice_names_both_lines(tmp_path):
+    files = scene(tmp_path)
+    (tmp_path / "box.urdf").write_text(f'<?xml version="1.0"?>\n<robot name="box"><link name="b">{BOX}</link></robot>\n')
+    attach = ('  <Obstacle obstacle="box.urdf"><Home X="0" Y="0" Z="0" WX="0" WY="0" WZ="1" TH="0"/></Obstacle>\n'
+              '  <InitialAttachedObstacle robot="arm" link="l2" obstacle="box"/>\n'
+              '  <InitialAttachedObstacle robot="arm" link="l1" obstacle="box"/>\n')
+    files["problem"].write_text(PROBLEM.replace('  <Controls robot=', attach + '  <Controls robot='))
+    e = expect(lambda: load_problem(files["problem"]), FormatError, files["problem"],
+               line=line_of(files["problem"], 'link="l1" obstacle'), element="InitialAttachedObstacle")
+    first = line_of(files["problem"], 'link="l2" obstacle')
+    assert e.message == ("<InitialAttachedObstacle>: obstacle 'box' is already attached at line "
+                         f"{first}; an obstacle is held by one link")
+
+
 # --------------------------------------------------------------- problem file defects
 
 
@@ -286,6 +300,22 @@ def test_control_file_defect(tmp_path, cid, old, new, cls, marker, element, word
     line = line_of(files["cntr"], marker) if marker else None
     expect(lambda: load_problem(files["problem"]), cls, files["cntr"], line=line, element=element,
            words=words)
+
+
+def test_names_written_twice_in_a_control_file_are_warned(tmp_path):
+    """A repeated control name or a DOF named twice in one block loads (the last value counts), with a
+    warning naming the line; the configuration is the one the last values give."""
+    twice = CNTR.replace('    <DOF name="arm/l2" value="1.0"/>\n',
+                         '    <DOF name="arm/l2" value="1.0"/>\n    <DOF name="arm/l2" value="0.5"/>\n')
+    twice = twice.replace('<Control name="q2">', '<Control name="q1">')
+    files = scene(tmp_path, "cntr", CNTR, twice)
+    p = load_problem(files["problem"])
+    cntr = files["cntr"]
+    assert [w for w in p.warnings if str(cntr) in w] == [
+        f"{cntr}:9: <Control name='q1'> repeats the name of the control at line 6 (controls count by "
+        "position; the name only labels them)",
+        f"{cntr}:11: <Control name='q1'> names arm/l2 again (first at line 10); this value replaces the first"]
+    assert p.conf([0.5, 1.0])[-1] == pytest.approx(0.375)      # offset 0.5 + 0.5 x (1 - 0.5), over [0, 0.5]
 
 
 def test_no_control_at_all(tmp_path):

@@ -267,6 +267,19 @@ def test_broken_files_are_mesh_errors_naming_the_file(tmp_path):
         assert info.value.file == str(path), name
 
 
+@pytest.mark.parametrize("text, says", [
+    ("OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n", "the header declares 8 vertices and 12 faces, the file has 3 rows after it"),
+    ("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1\n0 1 0\n3 0 1 2\n", "line 5: a vertex needs 3 numbers, found 2"),
+    ("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 7\n", "line 7: the face names vertex 7 of 4"),
+])
+def test_a_broken_off_file_says_what_its_layout_lacks(tmp_path, text, says):
+    path = tmp_path / "broken.off"
+    path.write_text(text)
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert info.value.file == str(path) and info.value.message == f"cannot read .off file: {says}"
+
+
 def test_parse_errors_keep_their_line(tmp_path):
     path = tmp_path / "bad.wrl"
     path.write_text(IV + "Separator {\n  Cube { width 1 depth two }\n}\n")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterable
 
 from ..errors import FormatError
 from .xmlio import attr_float, attr_str, children, parse_xml, tag
@@ -36,6 +37,7 @@ class ControlSetSpec:
     file: str
     offsets: tuple[DofRef, ...]
     controls: tuple[ControlSpec, ...]
+    warnings: tuple[str, ...] = ()      # names written twice (the mapping reads the last value)
 
     @property
     def names(self) -> list[str]:
@@ -62,10 +64,28 @@ def parse_controls(path: str | Path) -> ControlSetSpec:
     off = children(root, "Offset")
     if off:
         offsets = tuple(_dof(e, file, "offset") for e in children(off[0]))
-    controls = []
+    notes = _repeated_dofs(offsets, "<Offset>", file)
+    controls: list[ControlSpec] = []
     for c in children(root, "Control"):
         name = (c.get("name") or "").strip()
         eig = attr_float(c, "eigValue", 1.0, file=file)
-        controls.append(ControlSpec(name, eig, tuple(_dof(e, file, "coefficient") for e in children(c)),
-                                    c.sourceline))
-    return ControlSetSpec(file, offsets, tuple(controls))
+        ctrl = ControlSpec(name, eig, tuple(_dof(e, file, "coefficient") for e in children(c)), c.sourceline)
+        twin = next((o for o in controls if name and o.name == name), None)
+        if twin is not None:
+            notes.append(f"{file}:{c.sourceline}: <Control name={name!r}> repeats the name of the control at "
+                         f"line {twin.line} (controls count by position; the name only labels them)")
+        notes.extend(_repeated_dofs(ctrl.dofs, f"<Control name={name!r}>", file))
+        controls.append(ctrl)
+    return ControlSetSpec(file, offsets, tuple(controls), tuple(notes))
+
+
+def _repeated_dofs(refs: Iterable[DofRef], where: str, file: str) -> list[str]:
+    """A warning for each DOF a block names again (the last value is the one used)."""
+    first: dict[tuple[str, str], DofRef] = {}
+    out = []
+    for r in refs:
+        seen = first.setdefault((r.owner, r.dof), r)
+        if seen is not r:
+            out.append(f"{file}:{r.line}: {where} names {r.owner}/{r.dof} again (first at line {seen.line}); "
+                       "this value replaces the first")
+    return out

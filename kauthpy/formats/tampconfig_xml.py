@@ -777,7 +777,9 @@ def check_tampconfig(spec: TampConfigSpec) -> list[Issue]:
         key = str(path)
         if key not in sizes:
             try:
-                sizes[key] = len(parse_controls(path).names)
+                parsed = parse_controls(path)
+                sizes[key] = len(parsed.names)
+                issues.extend(Issue.warning(w) for w in parsed.warnings)
             except KauthpyError as exc:
                 sizes[key] = exc
                 issues.append(Issue.from_error(exc))

@@ -210,12 +210,45 @@ def _cached_parts(resolved: str, mtime_ns: int, size: int, convention: str) -> t
         try:
             scene = trimesh.load_scene(str(path), file_type=suffix[1:])
         except Exception as exc:  # trimesh's loaders raise many kinds of errors
-            raise MeshError(f"cannot read {suffix} file: {exc}", file=str(path)) from None
+            why = _off_problem(path) if suffix == ".off" else None
+            raise MeshError(f"cannot read {suffix} file: {why or exc}", file=str(path)) from None
         parts = _scene_parts(scene)
     parts = [(mesh, rgba) for mesh, rgba in parts if len(mesh.faces)]
     if not parts:
         raise MeshError("the file holds no triangles", file=str(path))
     return tuple(parts)
+
+
+def _off_problem(path: Path) -> str | None:
+    """What is wrong with an OFF file's layout (header counts, vertex rows, face indices), or None."""
+    try:
+        text = path.read_text(errors="replace")
+    except OSError as exc:
+        return str(exc)
+    rows = [(k + 1, line.split("#")[0].split()) for k, line in enumerate(text.splitlines())]
+    rows = [(k, r) for k, r in rows if r]
+    if not rows or not rows[0][1][0].upper().endswith("OFF"):
+        return "the first line is not an OFF header"
+    head = rows[0][1][1:] or (rows[1][1] if len(rows) > 1 else [])
+    body = rows[1:] if rows[0][1][1:] else rows[2:]
+    try:
+        nv, nf = int(head[0]), int(head[1])
+    except (IndexError, ValueError):
+        return "the header does not give the vertex and face counts"
+    if len(body) < nv + nf:
+        return f"the header declares {nv} vertices and {nf} faces, the file has {len(body)} rows after it"
+    for line, r in body[:nv]:
+        if len(r) < 3:
+            return f"line {line}: a vertex needs 3 numbers, found {len(r)}"
+    for line, r in body[nv:nv + nf]:
+        try:
+            ids = [int(v) for v in r[1:1 + int(r[0])]]
+        except ValueError:
+            return f"line {line}: a face is a count and vertex indices, found {' '.join(r)!r}"
+        bad = [i for i in ids if not 0 <= i < nv]
+        if bad or len(ids) != int(r[0]):
+            return f"line {line}: the face names vertex {bad[0] if bad else '(missing)'} of {nv}"
+    return None
 
 
 @lru_cache(maxsize=256)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ControlError, FormatError, KauthpyError, ModelError
+from ..errors import ControlError, FormatError, KauthpyError, MissingFileError, ModelError
 from ..formats.controls_xml import parse_controls
 from ..formats.problem_xml import EntitySpec, PlannerSpec, ProblemSpec, parse_problem
 from ..formats.resolve import SearchPath
@@ -83,10 +83,14 @@ class Problem:
         return {b.name: s for b, s in zip(self.obstacles, self.obstacle_controls.body_states(c))}
 
     def set_robot_controls(self, path: str | Path) -> ControlSet:
-        """Swap the robot control file at run time (resolved on the problem's search path)."""
-        p = self.search.require(str(path), file=str(self.file), line=None, element="Controls",
-                                what="robot control file")
-        self.robot_controls = from_spec(parse_controls(p), self.robots, self.robot_controls.se3)
+        """Swap the robot control file at run time (a path as given, else on the problem's search path)."""
+        p = Path(path) if Path(path).is_file() else self.search.find(str(path))
+        if p is None:
+            tried = ", ".join(["the current directory", *map(str, self.search.dirs)])
+            raise MissingFileError(f"robot control file not found (searched: {tried})", file=str(path))
+        parsed = parse_controls(p)
+        self.warnings.extend(w for w in parsed.warnings if w not in self.warnings)
+        self.robot_controls = from_spec(parsed, self.robots, self.robot_controls.se3)
         return self.robot_controls
 
     def robot_index(self, name: str) -> int:
@@ -129,9 +133,11 @@ def _body(entity: EntitySpec, search: SearchPath, file: str, cache: dict, notes:
                 entity.collision, entity.line)
 
 
-def _controls_file(search: SearchPath, name: str, spec: ProblemSpec, what: str):
+def _controls_file(search: SearchPath, name: str, spec: ProblemSpec, what: str, notes: list[str]):
     p = search.require(name, file=spec.file, line=spec.controls_line, element="Controls", what=what)
-    return parse_controls(p)
+    parsed = parse_controls(p)
+    notes.extend(parsed.warnings)
+    return parsed
 
 
 def _query(spec: ProblemSpec, rc: ControlSet, oc: ControlSet, notes: list[str]):
@@ -205,11 +211,11 @@ def load_problem(path: str | Path, models: tuple[str | Path, ...] = ()) -> Probl
         dup = next(n for n in names if names.count(n) > 1)
         raise FormatError(f"two robots are called '{dup}'; give one a <KauthamName>", file=spec.file)
     if spec.robot_controls:
-        rc = from_spec(_controls_file(search, spec.robot_controls, spec, "robot control file"), robots)
+        rc = from_spec(_controls_file(search, spec.robot_controls, spec, "robot control file", notes), robots)
     else:
         rc = default_controls(robots)
     if spec.obstacle_controls:
-        oc = from_spec(_controls_file(search, spec.obstacle_controls, spec, "obstacle control file"),
+        oc = from_spec(_controls_file(search, spec.obstacle_controls, spec, "obstacle control file", notes),
                        obstacles)
     else:
         oc = fixed_controls(obstacles)
@@ -217,7 +223,7 @@ def load_problem(path: str | Path, models: tuple[str | Path, ...] = ()) -> Probl
         raise ControlError("the robot control set has no <Control>", file=rc.file or spec.file)
     init, goal, obs = _query(spec, rc, oc, notes)
     attached = []
-    for a in spec.attached:
+    for k, a in enumerate(spec.attached):
         ri = next((i for i, r in enumerate(robots) if r.name == a.robot), -1)
         link = robots[ri].model.link_index(a.link) if ri >= 0 else -1
         if ri < 0 or link < 0 or a.obstacle not in by_name:
@@ -228,6 +234,11 @@ def load_problem(path: str | Path, models: tuple[str | Path, ...] = ()) -> Probl
         if len(by_name[a.obstacle].model.links) != 1:
             raise FormatError(f"<InitialAttachedObstacle>: obstacle '{a.obstacle}' must have exactly "
                               "one link to be attached", file=spec.file, line=a.line,
+                              element="InitialAttachedObstacle")
+        twin = next((b for b in spec.attached[:k] if b.obstacle == a.obstacle), None)
+        if twin is not None:
+            raise FormatError(f"<InitialAttachedObstacle>: obstacle '{a.obstacle}' is already attached at line "
+                              f"{twin.line}; an obstacle is held by one link", file=spec.file, line=a.line,
                               element="InitialAttachedObstacle")
         attached.append(Attachment(ri, link, a.obstacle))
     return Problem(Path(spec.file).resolve(), spec, search, robots, obstacles, rc, oc, init, goal, obs,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
@@ -48,10 +49,13 @@ def run(args) -> int:
     from ...collision.pybullet_world import PybulletWorld
     from ...model.problem import load_problem
 
-    picture = output_file(args.picture, args.force)
+    inputs = tuple(f for f in (args.problem, args.controls_file, args.control_file) if f)
+    picture = output_file(args.picture, args.force, inputs)
     problem = load_problem(args.problem, tuple(args.models))
     if args.control_file:
         problem.set_robot_controls(args.control_file)
+    for w in problem.warnings:
+        print(f"warning: {w}", file=sys.stderr)
     rc = problem.robot_controls
     vectors = [(where, rc.check(v, where)) for where, v in _vectors(args)]
     results = []

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 
 from ...errors import KauthpyError, NoSolutionError
 from ..options import add_json, add_models, add_seed, check_seconds, output_file, parse_params
@@ -47,7 +48,7 @@ def run(args) -> int:
     check_seconds(args.time, "--time")
     problem = load_problem(args.problem, tuple(args.models))
     for w in problem.warnings:
-        print(f"warning: {w}", file=__import__("sys").stderr)
+        print(f"warning: {w}", file=sys.stderr)
     outcome = plan(problem, planner=args.planner, params=parse_params(args.param),
                    time_limit=args.time, seed=args.seed, resolution=args.resolution)
     r = outcome.result
