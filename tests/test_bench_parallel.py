@@ -37,3 +37,9 @@ def test_unreachable_scheduler_is_a_clear_error(tmp_path):
     with pytest.raises(KauthpyError, match="cannot reach the dask scheduler"):
         run_benchmark(plan, tmp_path / "d", seed=1, scheduler="tcp://127.0.0.1:9", runner=FakeRuns(),
                       connect_timeout=1.0)
+    assert not (tmp_path / "d").exists()              # nothing written: no folder, database or log
+    (tmp_path / "mine").mkdir()
+    with pytest.raises(KauthpyError, match="cannot reach the dask scheduler"):
+        run_benchmark(plan, tmp_path / "mine", seed=1, scheduler="tcp://127.0.0.1:9", runner=FakeRuns(),
+                      connect_timeout=1.0)
+    assert [p.name for p in (tmp_path / "mine").iterdir() if not p.name.startswith(".")] == []

@@ -230,3 +230,13 @@ def test_a_folder_in_use_is_refused(tmp_path):
             run_benchmark(plan_benchmark(bench_file(tmp_path)), out, seed=1, runner=FakeRuns())
     assert not (out / "bench.db").exists()
     assert run_benchmark(plan_benchmark(bench_file(tmp_path)), out, seed=1, runner=FakeRuns()).ran == 9
+
+
+@pytest.mark.parametrize("log, clash", [("bench.db", "a benchmark database"), ("report.html", "the HTML report"),
+                                        ("plots/x.log", "the plots folder"), ("console/a.log", "the console output folder")])
+def test_a_log_name_that_would_overwrite_the_folders_own_files_is_refused(tmp_path, log, clash):
+    p = bench_file(tmp_path)
+    p.write_text(p.read_text().replace('Value="doorway.log"', f'Value="{log}"'))
+    with pytest.raises(KauthpyError, match=f"the log name '{log}' would overwrite {clash}") as info:
+        plan_benchmark(p)
+    assert info.value.file == str(p) and info.value.element == "Benchmark"

@@ -91,6 +91,8 @@ def test_sweep_syntax(tmp_path):
     ('<Parameter Name="runCount" Value="4"/>', FormatError, "already given on line 4", 5),
     ('<Parameter Name="displayProgress" Value="maybe"/>', FormatError, "true or false", 5),
     ('<Parameter Name="filename" Value="../out.log"/>', FormatError, "relative file name", 5),
+    ('<Parameter Name="filename" Value="."/>', FormatError, "relative file name", 5),
+    ('<Parameter Name="filename" Value="logs/."/>', FormatError, "relative file name", 5),
     ('<Parameter Name="filename"/>', FormatError, "missing attribute 'Value'", 5),
     ('<Planner/>', FormatError, "unknown element <Planner>", 5),
 ])

@@ -20,10 +20,9 @@ import numpy as np
 from sqlite_utils.db import NotFoundError
 
 from ..fileio import atomic_write_text
+from .plan import PLOT_DIR, REPORT_NAME
 from .store import BenchmarkStore, StoreError, only_database, settings_lines
 
-PLOT_DIR = "plots"
-REPORT_NAME = "report.html"
 
 
 @dataclass(frozen=True)

@@ -27,12 +27,11 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import KauthpyError
-from .plan import (SEED_RULE, BenchmarkPlan, Experiment, Job, PlannerConfig, derive_seed, jobs_of,  # noqa: F401
-                   plan_benchmark, value_text)
+from .plan import (CONSOLE_DIR, LOCK_NAME, SEED_RULE, BenchmarkPlan, Experiment, Job,  # noqa: F401
+                   PlannerConfig, derive_seed, jobs_of, plan_benchmark, value_text)
 from .store import BenchmarkStore, ExperimentInit, StoreError, describe, find_database
 from .zygote import PlannerRuns, Zygote, crash_values, error_payload, rebuild_error, zygote_main  # noqa: F401
 
-LOCK_NAME = ".kauthpy-benchmark.lock"
 
 
 # --------------------------------------------------------------------------- machine facts
@@ -154,17 +153,25 @@ def _dask_close(slots_key: str) -> int:
     return n
 
 
-def _dask(runner, jobs: list[Job], address, key: str, timeout: float = 20.0):
-    """Yield (job, values, error, note) as the runs finish on a dask.distributed cluster."""
+def dask_client(address: str, timeout: float = 20.0):
+    """A dask.distributed client of the scheduler at `address` (KauthpyError when it cannot be reached)."""
     try:
-        from distributed import Client, as_completed
+        from distributed import Client
     except ImportError:
         raise KauthpyError("--scheduler needs dask.distributed: pip install dask distributed") from None
     try:
-        client = address if not isinstance(address, str) else Client(address, timeout=f"{timeout}s")
+        return Client(address, timeout=f"{timeout}s")
     except (OSError, TimeoutError, ValueError) as exc:
         raise KauthpyError(f"cannot reach the dask scheduler at {address}: {exc}") from None
+
+
+def _dask(runner, jobs: list[Job], address, key: str, timeout: float = 20.0):
+    """Yield (job, values, error, note) as the runs finish on a dask.distributed cluster (`address`: a
+    scheduler address, closed at the end, or a client, left open)."""
+    from distributed import as_completed
+
     own = isinstance(address, str)
+    client = dask_client(address, timeout) if own else address
     by_key = {j.key: j for j in jobs}
     session = os.urandom(4).hex()                   # never reuse another session's task keys
     futures = [client.submit(_dask_task, runner, key, j, pure=False,
@@ -281,18 +288,34 @@ def run_benchmark(plan: BenchmarkPlan, out_dir: str | Path, *, seed: int | None 
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise StoreError(f"output {out_dir} exists and is not a folder")
-    with _folder_lock(out_dir):
-        return _run(plan, out_dir, seed, int(jobs), scheduler, runner or PlannerRuns.for_plan(plan),
-                    on_event, save_console, on_start, connect_timeout)
+    created = not out_dir.exists()
+    try:
+        with _folder_lock(out_dir):
+            return _run(plan, out_dir, seed, int(jobs), scheduler, runner or PlannerRuns.for_plan(plan),
+                        on_event, save_console, on_start, connect_timeout)
+    except BaseException:
+        if created:                 # a folder this call made and left empty goes again
+            with contextlib.suppress(OSError):
+                (out_dir / LOCK_NAME).unlink()
+                out_dir.rmdir()
+        raise
+
+
+def _discard(store) -> None:
+    """Close and delete a database this run created and stored nothing in."""
+    store.close()
+    for suffix in ("", "-wal", "-shm", "-journal"):
+        with contextlib.suppress(OSError):
+            Path(f"{store.path}{suffix}").unlink()
 
 
 def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, on_start,
          connect_timeout) -> BenchmarkOutcome:
     console_dir = None
     if save_console if save_console is not None else any(e.spec.save_console_output for e in plan.experiments):
-        console_dir = str((out_dir / "console").resolve())
+        console_dir = str((out_dir / CONSOLE_DIR).resolve())
     existing = find_database(out_dir, plan.digest) if out_dir.is_dir() else None  # refuse early
-    zygote = None
+    zygote = client = None
     if scheduler is None and existing is None:      # load before creating anything
         zygote = Zygote(runner, int(jobs), console_dir)
         try:
@@ -300,11 +323,15 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
         except BaseException:
             zygote.close()
             raise
+    elif isinstance(scheduler, str) and existing is None:   # reach the cluster before creating anything
+        client = scheduler = dask_client(scheduler, connect_timeout)
     try:
         store, seed, kept = prepare(plan, out_dir, seed)
     except BaseException:
         if zygote is not None:
             zygote.close()
+        if client is not None:
+            client.close()
         raise
     if console_dir:
         Path(console_dir).mkdir(parents=True, exist_ok=True)
@@ -359,6 +386,14 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
             results = _dask(runner, todo, scheduler, plan.digest, connect_timeout)
         for job, values, err, note in results:
             store_run(job, values, err, note)
+    except KauthpyError:
+        if existing is None and outcome.ran == 0:   # nothing stored: leave no database and no empty log
+            if zygote is not None:
+                zygote.close()
+                zygote = None
+            _discard(store)
+            store = None
+        raise
     except KeyboardInterrupt:
         outcome.interrupted = True
         with contextlib.suppress(KauthpyError, OSError, KeyboardInterrupt):
@@ -372,14 +407,17 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
         outcome.wall_time = time.monotonic() - t_start      # the runs; closing down is not a run's cost
         if zygote is not None:
             zygote.close()
-        try:
-            outcome.logs = store.write_logs(out_dir)
-        finally:
-            store.close()
+        if client is not None:
+            client.close()
+        if store is not None:
+            try:
+                outcome.logs = store.write_logs(out_dir)
+            finally:
+                store.close()
     return outcome
 
 
 __all__ = ["BenchmarkOutcome", "BenchmarkPlan", "Experiment", "Job", "PlannerConfig", "PlannerRuns",
-           "RunEvent", "Zygote", "crash_values", "cpu_info", "cpu_model", "derive_seed",
+           "RunEvent", "Zygote", "crash_values", "cpu_info", "cpu_model", "dask_client", "derive_seed",
            "experiment_inits", "jobs_of", "plan_benchmark", "prepare", "rebuild_error",
            "run_benchmark", "zygote_main"]

@@ -134,7 +134,8 @@ def _parameter_value(name: str, text: str, *, file: str, line: int):
     el = "Parameter"
     if name == "filename":
         p = PurePosixPath(text.replace("\\", "/"))
-        if not text or p.is_absolute() or ".." in p.parts or text.endswith(("/", "\\")):
+        if (not text or p.is_absolute() or ".." in p.parts or text.endswith(("/", "\\"))
+                or text.replace("\\", "/").rsplit("/", 1)[-1] in ("", ".")):
             raise FormatError(f"{what}: expected a relative file name inside the output folder, "
                               f"found {text!r}", file=file, line=line, element=el)
         return text
