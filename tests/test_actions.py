@@ -1,8 +1,9 @@
 """Action plugins: discovery by path, naming rules, load-time validation, run_plugin, the built-in MOVE.
 
-The built-in MOVE and the docs' WIPE_TABLE example are driven here by a small fake motion service
-(FakeMotion). That is acceptable ONLY because the real motion service does not exist yet; once it does,
-these plugins must also be exercised against it on a real problem.
+Here the built-in MOVE and the docs' WIPE_TABLE example are driven by a small fake motion service
+(FakeMotion) to pin down the plugin protocol (which goals a plugin asks for, what it yields when a
+motion fails). The same plugins run against the real motion service, on real problems, in
+test_tamp_pipeline.py, test_cli_solve.py and test_tamp_warehouse.py.
 """
 
 from __future__ import annotations
@@ -304,6 +305,24 @@ def test_check_plugin_wraps_exceptions(tmp_path):
     (issue,) = check_plugin(p, cfg.entries[0], cfg)
     assert issue.level == "error" and "MOVE.py" in issue.message and "AttributeError" in issue.message
     assert issue.line == cfg.entries[0].line
+
+
+def test_check_plugin_survives_sys_exit_and_a_check_that_never_returns(tmp_path, monkeypatch):
+    import kauthpy.tamp.actions as actions
+
+    plugin(tmp_path, "MOVE.py", text="import sys\nfrom kauthpy.tamp import Action\n"
+                                     "def check(entry, config):\n    sys.exit(3)\n"
+                                     "ACTION = Action(lambda ctx: iter(()), check=check)\n")
+    plugin(tmp_path, "PICK.py", text="from kauthpy.tamp import Action\n"
+                                     "def check(entry, config):\n    while True:\n        pass\n"
+                                     "ACTION = Action(lambda ctx: iter(()), check=check)\n")
+    reg = load_actions([tmp_path], builtins=False)
+    cfg = parse_tampconfig(BAR)
+    (issue,) = check_plugin(reg.get("move"), cfg.entries[0], cfg)
+    assert issue.level == "error" and "raised SystemExit in check of" in issue.message
+    monkeypatch.setattr(actions, "CHECK_SECONDS", 0.5)
+    (issue,) = check_plugin(reg.get("pick"), cfg.entries[0], cfg)
+    assert issue.level == "error" and "did not return within 0.5 s; it was interrupted" in issue.message
 
 
 def test_check_actions_reports_missing_plugins_and_arity(tmp_path):

@@ -113,6 +113,25 @@ def test_the_unmodified_scene_loads(tmp_path):
                                atol=1e-7)
 
 
+def test_what_kautham_reads_once_but_the_file_gives_twice_is_warned(tmp_path):
+    """A second <Query> (only the first is planned), a repeated <Limits> axis or <Parameter> (the last
+    counts): the problem loads, and each gets a warning naming its line."""
+    text = (PROBLEM.replace('<Limits name="X" min="0" max="1"/>',
+                            '<Limits name="X" min="0" max="1"/>\n    <Limits name="X" min="0" max="2"/>')
+            .replace('<Parameter name="Range">0.05</Parameter>',
+                     '<Parameter name="Range">0.05</Parameter>\n      <Parameter name="Range">0.2</Parameter>')
+            .replace(QUERY, QUERY + "\n" + QUERY))
+    files = scene(tmp_path)
+    files["problem"].write_text(text)
+    p = load_problem(files["problem"])
+    f = files["problem"]
+    assert p.warnings == [
+        f"{f}:5: <Limits name='X'> is given again in this <Robot>; the last one counts",
+        f"{f}:13: <Parameter name='Range'> is given again (first at line 12); the last one counts",
+        f"{f}:16: only the first <Query> is planned, as in Kautham; 1 more ignored"]
+    assert p.robots[0].limits[0].tolist() == [0.0, 2.0] and dict((k, v) for k, v, _ in p.planner.params)["Range"] == "0.2"
+
+
 def test_an_obstacle_attached_twice_names_both_lines(tmp_path):
     files = scene(tmp_path)
     (tmp_path / "box.urdf").write_text(f'<?xml version="1.0"?>\n<robot name="box"><link name="b">{BOX}</link></robot>\n')

@@ -315,3 +315,17 @@ def test_point_triangle_distances_match_a_dense_sampling():
     dense = np.linalg.norm(pts[:, None] - samples[None], axis=2).min(axis=1)
     exact = point_triangle_distances(pts, tris)
     assert (exact <= dense + 1e-12).all() and np.allclose(exact, dense, atol=0.02)
+
+
+def test_coordinates_beyond_reason_are_errors_and_a_zero_scale_a_warning(tmp_path):
+    huge = tmp_path / "huge.iv"
+    huge.write_text(IV + "Separator { Scale { scaleFactor 1e308 1e308 1e308 } Cube { width 10 } }\n")
+    with pytest.raises(MeshError) as info:
+        load_mesh(huge)
+    assert info.value.file == str(huge)
+    assert info.value.message == "a vertex coordinate is inf; expected finite coordinates of at most 1e+06 in size"
+    flat = tmp_path / "flat.iv"
+    flat.write_text(IV + "Separator {\n Scale { scaleFactor 0 1 1 }\n Cube { }\n}\n")
+    with pytest.warns(UserWarning, match=rf"{flat}:3: scaleFactor 0 1 1 has a zero factor"):
+        mesh = load_mesh(flat)
+    assert np.ptp(mesh.vertices[:, 0]) == 0.0 and np.ptp(mesh.vertices[:, 1]) == 2.0

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from kauthpy.errors import KauthpyError
 from kauthpy.model.problem import load_problem
 from kauthpy.tamp.motion_service import KauthpyMotionService, link_frame
 from kauthpy.tamp.pipeline import TampNoSolution, solve_tamp
@@ -149,6 +150,45 @@ def test_wipe_table_from_an_actions_folder(tmp_path):
     result = solve_tamp(scene / "tampconfig_block.xml", seed=3, planner="kauthpy-astar", actions_dirs=[mine])
     assert result.solved
     assert next(a for a in result.actions if a.action.startswith("(wipe_table")).plugin == str(mine / "WIPE_TABLE.py")
+
+
+STUCK_MOVE = '''
+from kauthpy.tamp import Action
+
+def refine(ctx):
+    while True:            # a plugin bug: never yields, never returns
+        try:
+            pass
+        except Exception:  # and swallows what it can
+            pass
+    yield
+
+ACTION = Action(refine)
+'''
+
+
+def test_a_plugin_that_never_returns_is_interrupted_at_the_time_budget(tmp_path):
+    from kauthpy.tamp.pipeline import STUCK_GRACE
+
+    mine = tmp_path / "stuck"
+    mine.mkdir()
+    (mine / "MOVE.py").write_text(STUCK_MOVE)
+    t0 = time.perf_counter()
+    result = solve_tamp(CFG, seed=7, planner="kauthpy-astar", actions_dirs=[mine], time_budget=2.0)
+    took = time.perf_counter() - t0
+    assert not result.solved and took < 2.0 + STUCK_GRACE + 20.0
+    assert "action plugin MOVE.py did not return from (move picker home shelf_a) within the time budget " \
+           f"(2 s and {STUCK_GRACE:g} s more); it was interrupted" in result.message
+
+
+def test_a_plugin_calling_sys_exit_is_an_error_not_the_end_of_kauthpy(tmp_path):
+    mine = tmp_path / "exiting"
+    mine.mkdir()
+    (mine / "MOVE.py").write_text("import sys\nfrom kauthpy.tamp import Action\n\n"
+                                  "def refine(ctx):\n    sys.exit(0)\n    yield\n\nACTION = Action(refine)\n")
+    with pytest.raises(KauthpyError) as info:
+        solve_tamp(CFG, seed=7, planner="kauthpy-astar", actions_dirs=[mine])
+    assert f"action plugin MOVE.py ({mine / 'MOVE.py'}:5) raised SystemExit" in str(info.value)
 
 
 # --------------------------------------------------------------------------- the motion service

@@ -18,8 +18,8 @@ geometry; a missing header is read as Inventor.
 from __future__ import annotations
 
 import gzip
-import logging
 import math
+import warnings
 import re
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -32,7 +32,11 @@ import trimesh
 from kauthpy.errors import MeshError
 from kauthpy.formats.grammar import lalr_parser
 
-log = logging.getLogger(__name__)
+
+def _warn(message: str) -> None:
+    """A warning about the model (kauthpy check and the problem's warnings list it)."""
+    warnings.warn(message, stacklevel=3)
+
 
 # facets around cylinders, cones and spheres; spheres have SEGMENTS // 2 bands pole to pole, so
 # poles, equator and the axis points lie on the true surface. Coin's own tessellation depends
@@ -390,8 +394,7 @@ class _Builder:
         node = _Node(name, name_token.line)
         schema = _SCHEMA.get(name)
         if schema is None and name in self.protos:
-            log.warning("%s:%d: PROTO instance %s is not expanded (no geometry)", self.file,
-                        node.line, name)
+            _warn(f"{self.file}:{node.line}: PROTO instance {name} is not expanded (no geometry)")
         current: _Field | None = None
         for raw in body.children:
             item = self.item(raw)
@@ -700,8 +703,7 @@ class _Walker:
         handler = getattr(self, "_" + node.name, None) if node.name in _SCHEMA else None
         if handler is None:
             if node.name in _UNSUPPORTED_GEOMETRY:
-                log.warning("%s:%d: %s nodes are not supported; skipped", self.file, node.line,
-                            node.name)
+                _warn(f"{self.file}:{node.line}: {node.name} nodes are not supported; skipped")
             return
         handler(node, _Fields(node, self.file), state)
 
@@ -745,8 +747,8 @@ class _Walker:
     # -- transforms
 
     def _Transform(self, node, f, state):
-        scale = f.sf("scale", (1.0, 1.0, 1.0)) if f.has("scale") else f.sf("scaleFactor",
-                                                                             (1.0, 1.0, 1.0))
+        name = "scale" if f.has("scale") else "scaleFactor"
+        scale = self._flat_warning(node, f.sf(name, (1.0, 1.0, 1.0)), name)
         matrix = _transform_matrix(f.sf("translation", (0.0, 0.0, 0.0)),
                                    f.sf("rotation", (0.0, 0.0, 1.0, 0.0)), scale,
                                    f.sf("scaleOrientation", (0.0, 0.0, 1.0, 0.0)),
@@ -772,8 +774,15 @@ class _Walker:
         state.matrix = state.matrix @ _rotation((*vectors[axis], float(f.sf("angle", 0.0))))
 
     def _Scale(self, node, f, state):
-        s = f.sf("scaleFactor", (1.0, 1.0, 1.0))
+        s = self._flat_warning(node, f.sf("scaleFactor", (1.0, 1.0, 1.0)), "scaleFactor")
         state.matrix = state.matrix @ np.diag([s[0], s[1], s[2], 1.0])
+
+    def _flat_warning(self, node, scale, name: str):
+        """The scale as given; a zero factor is worth a warning (the shapes below it are flat)."""
+        if np.size(scale) == 3 and np.any(np.asarray(scale) == 0):
+            factors = " ".join(f"{v:g}" for v in np.ravel(scale))
+            _warn(f"{self.file}:{node.line}: {name} {factors} has a zero factor: the shapes it scales are flat")
+        return scale
 
     def _MatrixTransform(self, node, f, state):
         # Inventor matrices are row-major for row vectors: translation is the last row

@@ -73,13 +73,14 @@ class ProblemSpec:
     query: QuerySpec
     num_queries: int
     attached: tuple[AttachSpec, ...] = field(default_factory=tuple)
+    notes: tuple[str, ...] = ()      # what the file says that is read but worth a warning
 
 
 _HOME_KEYS = ("X", "Y", "Z", "WX", "WY", "WZ", "TH")
 MAX_WEIGHT = 1e3          # <WeightSE3> rho_t, rho_r: positive; larger ones turn a Range step into thousands of steps
 
 
-def _entity(el, kind: str, file: str) -> EntitySpec:
+def _entity(el, kind: str, file: str, notes: list[str]) -> EntitySpec:
     attr = "robot" if kind == "robot" else "obstacle"
     path = attr_str(el, attr, file=file)
     scale = attr_bounded(el, "scale", 1.0, file=file, positive=True)
@@ -100,6 +101,9 @@ def _entity(el, kind: str, file: str) -> EntitySpec:
                 if lo > hi:
                     raise FormatError(f"limits of {axis}: min {lo:g} above max {hi:g}", file=file, line=c.sourceline,
                                       element="Limits")
+                if axis in limits:
+                    notes.append(f"{file}:{c.sourceline}: <Limits name='{axis}'> is given again in this "
+                                 f"<{kind.capitalize()}>; the last one counts")
                 limits[axis] = (lo, hi)
         elif t == "WeightSE3":
             weight = (attr_float(c, "rho_t", 1.0, file=file), attr_float(c, "rho_r", 1.0, file=file))
@@ -151,11 +155,12 @@ def parse_problem(path: str | Path) -> ProblemSpec:
     if tag(root) != "Problem":
         raise FormatError(f"expected root element <Problem>, found <{tag(root)}>", file=file,
                           line=root.sourceline)
-    robots = tuple(_entity(e, "robot", file) for e in children(root, "Robot"))
+    notes: list[str] = []
+    robots = tuple(_entity(e, "robot", file, notes) for e in children(root, "Robot"))
     if not robots:
         raise FormatError("a problem needs at least one <Robot robot=...>", file=file,
                           line=root.sourceline, element="Problem")
-    obstacles = tuple(_entity(e, "obstacle", file) for e in children(root, "Obstacle"))
+    obstacles = tuple(_entity(e, "obstacle", file, notes) for e in children(root, "Obstacle"))
     ctrl = child(root, "Controls")
     rc = oc = None
     cline = None
@@ -180,6 +185,10 @@ def parse_problem(path: str | Path) -> ProblemSpec:
     for p in children(params_el, "Parameter"):
         key, text = attr_str(p, "name", file=file), (p.text or "").strip()
         to_float(text, file=file, el=p, what=f"parameter '{key}'")   # Kautham reads every value as a double
+        first = next((line for k, _, line in params if k == key), None)
+        if first is not None:
+            notes.append(f"{file}:{p.sourceline}: <Parameter name='{key}'> is given again (first at line "
+                         f"{first}); the last one counts")
         params.append((key, text, p.sourceline))
     params = tuple(params)
     planner = PlannerSpec(pname, params, planner_el.sourceline)
@@ -189,7 +198,10 @@ def parse_problem(path: str | Path) -> ProblemSpec:
         raise FormatError("missing <Queries><Query> (Kautham: 'Error when creating CSpace')",
                           file=file, line=planner_el.sourceline, element="Planner")
     query = _query(qs[0], file)
+    if len(qs) > 1:
+        notes.append(f"{file}:{qs[1].sourceline}: only the first <Query> is planned, as in Kautham; "
+                     f"{len(qs) - 1} more ignored")
     attached = tuple(AttachSpec(attr_str(a, "robot", file=file), attr_str(a, "link", file=file),
                                 attr_str(a, "obstacle", file=file), a.sourceline)
                      for a in children(root, "InitialAttachedObstacle"))
-    return ProblemSpec(file, robots, obstacles, rc, oc, cline, planner, query, len(qs), attached)
+    return ProblemSpec(file, robots, obstacles, rc, oc, cline, planner, query, len(qs), attached, tuple(notes))

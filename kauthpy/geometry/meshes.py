@@ -17,6 +17,7 @@ from lxml import etree
 
 from kauthpy.errors import MeshError, MissingFileError
 from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere_mesh
+from kauthpy.formats.xmlio import MAX_NUMBER
 
 INVENTOR_SUFFIXES = (".iv", ".wrl")
 TRIMESH_SUFFIXES = (".stl", ".dae", ".obj", ".ply", ".off")
@@ -200,7 +201,11 @@ def _scale(scale, path: Path) -> np.ndarray:
 
 @lru_cache(maxsize=256)
 def _cached_parts(resolved: str, mtime_ns: int, size: int, convention: str) -> tuple[Part, ...]:
-    path = Path(resolved)
+    with np.errstate(all="ignore"):         # overflowing transforms are caught below, by the coordinates
+        return _read_parts(Path(resolved), convention)
+
+
+def _read_parts(path: Path, convention: str) -> tuple[Part, ...]:
     suffix = path.suffix.lower()
     if suffix in INVENTOR_SUFFIXES:
         parts = [(shape_mesh(s), s.rgba) for s in read_inventor(path)]
@@ -216,6 +221,11 @@ def _cached_parts(resolved: str, mtime_ns: int, size: int, convention: str) -> t
     parts = [(mesh, rgba) for mesh, rgba in parts if len(mesh.faces)]
     if not parts:
         raise MeshError("the file holds no triangles", file=str(path))
+    for mesh, _ in parts:
+        reach = float(np.max(np.abs(mesh.vertices))) if len(mesh.vertices) else 0.0
+        if not reach <= MAX_NUMBER:         # NaN, inf, or a scale or unit gone wrong
+            raise MeshError(f"a vertex coordinate is {reach:g}; expected finite coordinates of at most "
+                            f"{MAX_NUMBER:g} in size", file=str(path))
     return tuple(parts)
 
 

@@ -193,7 +193,7 @@ def load_problem(path: str | Path, models: tuple[str | Path, ...] = ()) -> Probl
     """Load a Kautham problem file with every file it references."""
     spec = parse_problem(path)
     search = SearchPath.for_problem(path, models)
-    notes: list[str] = []
+    notes: list[str] = list(spec.notes)
     cache: dict = {}
     robots = [_body(e, search, spec.file, cache, notes) for e in spec.robots]
     by_name: dict[str, Body] = {}

@@ -9,12 +9,15 @@ or to validate becomes an `ActionPluginError` in `registry.errors` while the oth
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.util
 import inspect
 import os
 import re
+import signal
 import sys
+import threading
 import traceback
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +30,7 @@ from .protocol import ActionContext, ActionResult, ActionStatus
 BUILTIN = "built-in"
 GIVEN = "--actions"
 BESIDE = "beside the tampconfig"
+CHECK_SECONDS = 60.0     # a plugin's check(entry, config) that runs longer is interrupted
 
 
 class ActionPluginError(KauthpyError):
@@ -307,11 +311,37 @@ def _crash_message(plugin: ActionPlugin, what: str, exc: BaseException) -> str:
     return f"action plugin {plugin.file.name} ({at}) raised {type(exc).__name__} in {what}: {exc}"
 
 
+class PluginStuck(BaseException):
+    """A plugin did not return in its time (raised into it by `watchdog`; a BaseException, so that a
+    plugin's own `except Exception` does not swallow it)."""
+
+
+@contextlib.contextmanager
+def watchdog(seconds: float | None):
+    """Raise PluginStuck into the code inside after `seconds` (main thread on Unix; else no limit)."""
+    if (seconds is None or not hasattr(signal, "setitimer")
+            or threading.current_thread() is not threading.main_thread()):
+        yield
+        return
+
+    def fire(signum, frame):
+        raise PluginStuck
+
+    old = signal.signal(signal.SIGALRM, fire)
+    signal.setitimer(signal.ITIMER_REAL, max(float(seconds), 1e-3))
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, old)
+
+
 def run_plugin(plugin: ActionPlugin, ctx: ActionContext) -> Iterator[ActionResult]:
-    """Iterate plugin.refine(ctx), turning an exception or a wrong yield into one ActionResult(ERROR)."""
+    """Iterate plugin.refine(ctx), turning an exception or a wrong yield into one ActionResult(ERROR)
+    (sys.exit in a plugin too: it must not end kauthpy)."""
     try:
         it = iter(plugin.refine(ctx))
-    except Exception as exc:
+    except (Exception, SystemExit) as exc:
         yield ActionResult.error(_crash_message(plugin, f"refine {ctx.action}", exc))
         return
     while True:
@@ -319,7 +349,7 @@ def run_plugin(plugin: ActionPlugin, ctx: ActionContext) -> Iterator[ActionResul
             result = next(it)
         except StopIteration:
             return
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             yield ActionResult.error(_crash_message(plugin, f"refine {ctx.action}", exc))
             return
         if not isinstance(result, ActionResult):
@@ -336,13 +366,17 @@ def check_plugin(plugin: ActionPlugin, entry: ActionEntry, config: TampConfigSpe
     if plugin.check is None:
         return []
     try:
-        issues = plugin.check(entry, config)
+        with watchdog(CHECK_SECONDS):
+            issues = list(plugin.check(entry, config) or [])
     except KauthpyError as exc:
         return [Issue.from_error(exc)]
-    except Exception as exc:
+    except (Exception, SystemExit) as exc:
         return [Issue.error(_crash_message(plugin, f"check of {entry.label()}", exc), file=entry.file,
                             line=entry.line, element=entry.tag)]
-    issues = list(issues or [])
+    except PluginStuck:
+        return [Issue.error(f"action plugin {plugin.file.name} ({plugin.file}): check of {entry.label()} did "
+                            f"not return within {CHECK_SECONDS:g} s; it was interrupted", file=entry.file,
+                            line=entry.line, element=entry.tag)]
     bad = [i for i in issues if not isinstance(i, Issue)]
     if bad:
         return [Issue.error(f"action plugin {plugin.file.name}: check returned a "

@@ -32,7 +32,8 @@ from ..errors import KauthpyError, NoSolutionError
 from ..formats.tampconfig_xml import EntryMatchError, TampConfigSpec, check_tampconfig, parse_tampconfig
 from ..formats.taskfile_xml import ObjectPose, TaskFile, taskfile_to_string
 from ..model.se3 import pose_to_matrix
-from .actions import ActionRegistry, action_search_path, check_actions, load_actions, run_plugin
+from .actions import (ActionRegistry, PluginStuck, action_search_path, check_actions, load_actions, run_plugin,
+                      watchdog)
 from .motion_service import (KauthpyMotionService, axis_angle_pose, conf_width, flags_of, layouts_for_width,
                              link_frame, physical_key, pose_to_matrix_from, quat_pose, stage)
 from .protocol import ActionContext, ActionResult, ActionStatus, GroundAction, Segment, WorldState
@@ -231,6 +232,9 @@ class _Budget(Exception):
     pass
 
 
+STUCK_GRACE = 5.0        # seconds a plugin may run past the time budget before it is interrupted
+
+
 class _Pipeline:
     def __init__(self, setup: _Setup, *, planner, seed, time_budget, replan_budget, time_limit, resolution,
                  on_event: Callable[[str], None] | None, allow_jumps: bool = False, params=None):
@@ -334,10 +338,17 @@ class _Pipeline:
             self.service.begin_step(frame_world)
             calls0 = len(self.service.calls)
             t0 = time.perf_counter()
+            # a plugin gets the budget's rest and STUCK_GRACE; one that still has not returned is stopped
+            limit = None if self.time_budget is None else max(0.0, self.time_budget - self.elapsed()) + STUCK_GRACE
             try:
-                result = next(gen)
+                with watchdog(limit):
+                    result = next(gen)
             except StopIteration:
                 return None
+            except PluginStuck:
+                name = plugin.file.name if plugin is not None else "the plugin"
+                raise _Budget(f"action plugin {name} did not return from {rec.action} within the time budget "
+                              f"({self.time_budget:g} s and {STUCK_GRACE:g} s more); it was interrupted") from None
             rec.time += time.perf_counter() - t0
             calls = self.service.calls[calls0:]
             rec.calls += len(calls)
