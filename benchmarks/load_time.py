@@ -38,6 +38,7 @@ CORPUS = ("Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml",
           "chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml",
           "Tiago_warehouse/tiago_warehouse_counterABC_full.xml")
 FACES = 327_680
+STACK = "import kauthpy.collision.pybullet_world, kauthpy.planning, kauthpy.checks"
 URDF = """<?xml version="1.0"?>
 <robot name="heavy"><link name="base">
 <visual><geometry><mesh filename="heavy.stl"/></geometry></visual>
@@ -97,6 +98,7 @@ def main(argv: list[str] | None = None) -> int:
         scratch = Path(tmp)
         env = dict(os.environ, XDG_CACHE_HOME=str(scratch / "cache-import"))
         start = min(wall([sys.executable, "-c", "import kauthpy.cli.main"], env) for _ in range(args.repeat))
+        stack = min(wall([sys.executable, "-c", STACK], env) for _ in range(args.repeat))
         problems = {name: DEMOS / name for name in CORPUS if (DEMOS / name).is_file()}
         problems.update(heavy_problems(scratch))
         rows = []
@@ -109,8 +111,15 @@ def main(argv: list[str] | None = None) -> int:
         f"Machine: {machine()}. Command: `{command_line('load_time.py', argv)}`. Wall clock of separate "
         f"processes, best of {args.repeat}; cold = an empty collision cache, warm = the cache the cold "
         "run left.", "",
-        f"`import kauthpy.cli.main`: {start:.2f} s (every command pays it).", "",
-        "| `kauthpy check` on | cold [s] | warm [s] |", "|---|---|---|", *rows, ""])
+        f"`import kauthpy.cli.main`: {start:.2f} s (every command pays it); the modules `check` and `plan` "
+        f"load (pybullet, OMPL, trimesh, scipy and kauthpy's world and planners): {stack:.2f} s"
+        + (" (PYTHONDONTWRITEBYTECODE is set here, so every process also compiles kauthpy's modules)"
+           if os.environ.get("PYTHONDONTWRITEBYTECODE") else "") + ".", "",
+        "| `kauthpy check` on | cold [s] | warm [s] |", "|---|---|---|", *rows, "",
+        "Before d6ebaac the soup took 72.7 s cold: the search for convex parts built one trimesh mesh per "
+        "connected part (327,680 of them); it now groups face indices and builds a mesh only for parts "
+        "of at least 64 triangles. The sphere is one closed convex part: its hull (qhull through trimesh, "
+        "about 3.7 s) is computed in every process, as obstacles' convex parts are not cached on disk.", ""])
     return publish(HEADING, text, args.no_docs)
 
 
