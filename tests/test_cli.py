@@ -110,8 +110,8 @@ def test_conf_controls_file(tmp_path, capsys):
 
 
 def test_conf_control_file_is_found_from_the_current_directory(tmp_path):
-    """--control-file is a path as typed (here relative to the working directory), else on the
-    problem's search path; a missing one is named, not the problem's <Controls>."""
+    """--control-file is looked up on the problem's search path, then as typed (here relative to the
+    working directory); a missing one is named, not the problem's <Controls>."""
     cntr = tmp_path / "x_only.cntr"
     cntr.write_text((ROOT / "controls" / "bar_planar.cntr").read_text().replace(
         '<Control name="yaw"', '<Control name="x"'))
@@ -122,7 +122,8 @@ def test_conf_control_file_is_found_from_the_current_directory(tmp_path):
     assert "<Control name='x'> repeats the name of the control at line 12" in r.stderr
     missing = run("conf", EXAMPLE, "--controls", "0.2 0.5 0.25", "--control-file", tmp_path / "none.cntr")
     assert missing.returncode == 2 and "Traceback" not in missing.stderr
-    assert f"{tmp_path / 'none.cntr'}: robot control file not found (searched: the current directory" in missing.stderr
+    assert f"{tmp_path / 'none.cntr'}: robot control file not found (searched: " in missing.stderr
+    assert "the current directory)" in missing.stderr
     assert "<Controls>" not in missing.stderr
 
 

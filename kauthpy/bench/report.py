@@ -24,7 +24,6 @@ from .plan import PLOT_DIR, REPORT_NAME
 from .store import BenchmarkStore, StoreError, only_database, settings_lines
 
 
-
 @dataclass(frozen=True)
 class Quartiles:
     """Median and quartiles of a sample (NaN when empty)."""

@@ -33,7 +33,6 @@ from .store import BenchmarkStore, ExperimentInit, StoreError, describe, find_da
 from .zygote import PlannerRuns, Zygote, crash_values, error_payload, rebuild_error, zygote_main  # noqa: F401
 
 
-
 # --------------------------------------------------------------------------- machine facts
 
 def cpu_info() -> str:

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import gzip
 import math
-import warnings
 import re
+import warnings
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path

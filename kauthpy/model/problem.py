@@ -83,10 +83,11 @@ class Problem:
         return {b.name: s for b, s in zip(self.obstacles, self.obstacle_controls.body_states(c))}
 
     def set_robot_controls(self, path: str | Path) -> ControlSet:
-        """Swap the robot control file at run time (a path as given, else on the problem's search path)."""
-        p = Path(path) if Path(path).is_file() else self.search.find(str(path))
+        """Swap the robot control file at run time (found on the problem's search path as Kautham finds
+        it, else as the path is written: relative to the working directory)."""
+        p = self.search.find(str(path)) or (Path(path) if Path(path).is_file() else None)
         if p is None:
-            tried = ", ".join(["the current directory", *map(str, self.search.dirs)])
+            tried = ", ".join([*map(str, self.search.dirs), "the current directory"])
             raise MissingFileError(f"robot control file not found (searched: {tried})", file=str(path))
         parsed = parse_controls(p)
         self.warnings.extend(w for w in parsed.warnings if w not in self.warnings)
