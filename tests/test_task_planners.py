@@ -159,6 +159,23 @@ def test_kauthpy_search_timeout(tmp_path):
         TaskStatus.UNSOLVABLE_PROVEN                     # h^FF is infinite at once
 
 
+@pytest.mark.parametrize("planner", ["kauthpy-astar", "kauthpy-gbfs", "kauthpy-bfs"])
+def test_kauthpy_search_time_limit_covers_grounding(planner):
+    """40 objects and a 6-parameter action: 4e9 bindings to ground; the time limit stops it there."""
+    import time
+
+    domain = pddl.parse_domain("(define (domain big) (:predicates (at ?x) (won))"
+                               " (:action go :parameters (?a) :precondition (won) :effect (at ?a))"
+                               " (:action hop :parameters (?a ?b ?c ?d ?e ?f) :precondition (at ?a)"
+                               " :effect (won)))")
+    objs = " ".join(f"o{i}" for i in range(40))
+    problem = pddl.parse_problem(f"(define (problem p) (:domain big) (:objects {objs}) (:init (at o0))"
+                                 f" (:goal (won)))", domain)
+    t0 = time.monotonic()
+    result = registry.get(planner).solve(domain, problem, time_limit=0.5)
+    assert result.status is TaskStatus.TIMEOUT and time.monotonic() - t0 < 10.0
+
+
 def test_a_planner_that_is_not_installed_is_a_clear_error(monkeypatch, tmp_path):
     from kauthpy.task import fast_downward, kairos
     from kauthpy.task.errors import PlannerNotFoundError

@@ -233,6 +233,7 @@ class _Budget(Exception):
 
 
 STUCK_GRACE = 5.0        # seconds a plugin may run past the time budget before it is interrupted
+SHOWN_INFEASIBLE = 3     # infeasible actions a failure message names (the result keeps them all)
 
 
 class _Pipeline:
@@ -269,6 +270,8 @@ class _Pipeline:
         index = len(self.result.plans)
         if index > self.replan_budget:
             raise _Budget(f"the replanning budget ({self.replan_budget} replans) is exhausted")
+        if index and self.time_budget is not None and self.elapsed() > self.time_budget:
+            raise _Budget(f"the time budget ({self.time_budget:g} s) is exhausted")
         t0 = time.perf_counter()
         if sym_state is None:                      # the task as written
             domain, problem = self.s.domain, self.s.problem
@@ -278,7 +281,7 @@ class _Pipeline:
             facts = [f for f in sym_state.facts if not str(f[0]).startswith(FORBIDDEN_PREFIX)]
             domain, problem = replan_task(self.s.domain, self.s.problem, State(frozenset(facts), sym_state.values),
                                           self.forbidden)
-        remaining = None if self.time_budget is None else max(1.0, self.time_budget - self.elapsed())
+        remaining = None if self.time_budget is None else max(0.1, self.time_budget - self.elapsed())
         limit = 60.0 if remaining is None else min(60.0, remaining)
         rec = TaskPlanRecord(index, str(self.planner or "auto"), 0.0, [], from_step,
                              [str(a) for a in self.forbidden], reason)
@@ -291,6 +294,9 @@ class _Pipeline:
             self.result.plans.append(rec)
             if index == 0 and not self.forbidden:
                 raise
+            if isinstance(exc, PlannerTimeoutError) and remaining is not None and remaining <= limit:
+                raise _Budget(f"the time budget ({self.time_budget:g} s) is exhausted: task plan {index + 1} "
+                              f"was not found in the {limit:.3g} s left") from None
             self.on_event(f"task plan {index + 1}: none ({exc.message})")
             return None
         rec.time = time.perf_counter() - t0
@@ -632,8 +638,11 @@ class _Pipeline:
         self.on_event(f"      infeasible: {action}: {reason}")
 
     def _failure_message(self, why: str) -> str:
-        items = "; ".join(dict.fromkeys(str(i) for i in self.result.infeasible)) or "none"
-        return f"no refinable plan ({why}); infeasible actions: {items}"
+        items = list(dict.fromkeys(str(i) for i in self.result.infeasible))
+        shown = "; ".join(items[:SHOWN_INFEASIBLE]) or "none"
+        more = f"; and {len(items) - SHOWN_INFEASIBLE} more (the result's 'infeasible' lists them all)" \
+            if len(items) > SHOWN_INFEASIBLE else ""
+        return f"no refinable plan ({why}); infeasible actions: {shown}{more}"
 
     def _finish(self, frames: list[_Frame], *, validate: bool) -> None:
         res = self.result

@@ -748,8 +748,9 @@ def _early_checks(pre, params, static: set) -> dict[int, list]:
     return out
 
 
-def ground(domain: Domain, problem: Problem, *, prune: bool = True) -> Task:
-    """Ground a classical (or simple numeric) task into operators; see the module docstring."""
+def ground(domain: Domain, problem: Problem, *, prune: bool = True, tick=None) -> Task:
+    """Ground a classical (or simple numeric) task into operators; see the module docstring.
+    tick: called at every parameter binding tried (a planner's timer raises there when time is up)."""
     ctx = _Context(domain, problem)
     for a in domain.actions:
         if isinstance(a, DurativeAction):
@@ -773,6 +774,8 @@ def ground(domain: Domain, problem: Problem, *, prune: bool = True) -> Task:
                 yield dict(binding)
                 return
             for obj in pools[i]:
+                if tick is not None:
+                    tick()
                 binding[names[i]] = obj
                 if all(static_ok(c, binding) for c in checks.get(i, ())):
                     yield from assign(i + 1, binding)

@@ -248,7 +248,7 @@ class KauthpySearch(TaskPlanner):
     def _solve(self, domain, problem, domain_text, problem_text, time_limit, start):
         timer = _Timer(time_limit)
         try:
-            task = g.ground(domain, problem)
+            task = g.ground(domain, problem, tick=timer.tick)
             grounded = time.monotonic() - start
             relaxed = _Relaxed(task)
             if not task.goal:                            # the goal is false in every state
