@@ -53,3 +53,52 @@ def test_report_of_a_folder_without_database(tmp_path):
 
     with pytest.raises(StoreError, match="no kauthpy benchmark database"):
         build_report(tmp_path)
+
+
+@pytest.fixture()
+def results(tmp_path):
+    """A results folder of a finished benchmark (fake runs), without its logs and report."""
+    out = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=1)), tmp_path / "o", seed=3, runner=FakeRuns())
+    for p in ("report.html", "doorway.log"):
+        (tmp_path / "o" / p).unlink(missing_ok=True)
+    shutil.rmtree(tmp_path / "o" / "plots", ignore_errors=True)
+    return tmp_path / "o", out.database
+
+
+@pytest.mark.parametrize("sql, words", [
+    ("UPDATE experiments SET log_file='doorway.db'", "log_file 'doorway.db' would overwrite a benchmark database"),
+    ("UPDATE experiments SET log_file='../../escaped.log'", "is not a relative file name inside the results folder"),
+    ("UPDATE experiments SET log_file='/tmp/abs.log'", "is not a relative file name inside the results folder"),
+    ("UPDATE experiments SET log_file='report.html'", "would overwrite the HTML report"),
+    ("UPDATE experiments SET experiment_index=NULL", "the database cannot be read (TypeError"),
+    ("UPDATE experiments SET planners='not json'", "the database cannot be read (JSONDecodeError"),
+])
+def test_a_report_from_a_damaged_database_writes_nothing(results, sql, words):
+    from kauthpy.bench.store import StoreError
+
+    folder, db = results
+    conn = sqlite3.connect(db)
+    conn.execute(sql)
+    conn.commit()
+    conn.close()
+    with pytest.raises(StoreError) as info:
+        build_report(folder)
+    assert words in info.value.message
+    assert db.read_bytes()[:16] == b"SQLite format 3\x00"               # still the database, runs and all
+    assert sqlite3.connect(db).execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 3
+    assert sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")) == [db.name]
+    assert not (folder.parent.parent / "escaped.log").exists()
+
+
+def test_a_report_whose_outputs_are_in_the_way_writes_nothing(results):
+    from kauthpy.bench.store import StoreError
+
+    folder, db = results
+    (folder / "plots").write_text("mine")
+    with pytest.raises(StoreError, match="plots is a file"):
+        build_report(folder)
+    (folder / "plots").unlink()
+    (folder / "report.html").mkdir()
+    with pytest.raises(StoreError, match="report.html is a folder"):
+        build_report(folder)
+    assert sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")) == [db.name, "report.html"]

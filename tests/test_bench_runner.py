@@ -10,6 +10,7 @@ import hashlib
 import json
 import os
 import random
+import re
 import signal
 import sqlite3
 import subprocess
@@ -232,11 +233,36 @@ def test_a_folder_in_use_is_refused(tmp_path):
     assert run_benchmark(plan_benchmark(bench_file(tmp_path)), out, seed=1, runner=FakeRuns()).ran == 9
 
 
-@pytest.mark.parametrize("log, clash", [("bench.db", "a benchmark database"), ("report.html", "the HTML report"),
-                                        ("plots/x.log", "the plots folder"), ("console/a.log", "the console output folder")])
-def test_a_log_name_that_would_overwrite_the_folders_own_files_is_refused(tmp_path, log, clash):
+@pytest.mark.parametrize("log, name, clash", [
+    ("bench.db", "bench.db", "would overwrite a benchmark database"),
+    ("./report.html", "report.html", "would overwrite the HTML report"),
+    ("./.kauthpy-benchmark.lock", ".kauthpy-benchmark.lock", "would overwrite the folder's lock"),
+    ("plots//x.log", "plots/x.log", "would write into the plots folder"),
+    ("console/a.log", "console/a.log", "would write into the console output folder"),
+    ("x" * 300 + ".log", "x" * 300 + ".log", "has a path component longer than 255 bytes")])
+def test_a_log_name_that_would_overwrite_the_folders_own_files_is_refused(tmp_path, log, name, clash):
     p = bench_file(tmp_path)
     p.write_text(p.read_text().replace('Value="doorway.log"', f'Value="{log}"'))
-    with pytest.raises(KauthpyError, match=f"the log name '{log}' would overwrite {clash}") as info:
+    with pytest.raises(KauthpyError, match=f"the log name '{re.escape(name)}' {re.escape(clash)}") as info:
         plan_benchmark(p)
     assert info.value.file == str(p) and info.value.element == "Benchmark"
+
+
+def test_a_log_that_would_replace_an_input_is_refused_and_nothing_is_changed(tmp_path):
+    """With -o beside the inputs, a 'filename' naming the problem's control file is refused before any
+    run, and a refused folder keeps no lock file of ours."""
+    scene = tmp_path / "scene"
+    scene.mkdir()
+    models = DOORWAY.parent / "models"
+    (scene / "bar_planar.cntr").write_bytes((ROOT / "controls" / "bar_planar.cntr").read_bytes())
+    problem = scene / "doorway.xml"
+    problem.write_text(DOORWAY.read_text().replace('"models/', f'"{models}/')
+                       .replace("../controls/bar_planar.cntr", "bar_planar.cntr"))
+    before = (scene / "bar_planar.cntr").read_bytes()
+    bench = bench_file(scene, runs=1)
+    bench.write_text(bench.read_text().replace(str(DOORWAY), str(problem))
+                     .replace('Value="doorway.log"', 'Value="bar_planar.cntr"'))
+    with pytest.raises(KauthpyError, match="bar_planar.cntr, which the benchmark reads"):
+        run_benchmark(plan_benchmark(bench), scene, seed=1, runner=FakeRuns())
+    assert (scene / "bar_planar.cntr").read_bytes() == before
+    assert not (scene / ".kauthpy-benchmark.lock").exists() and not list(scene.glob("*.db"))

@@ -18,6 +18,7 @@ from pathlib import Path
 from ..errors import KauthpyError, PlannerError
 from ..formats.benchmark_xml import SAMPLER_KEY, BenchmarkSpec, ExperimentSpec, ProblemEntry, parse_benchmark
 from ..formats.problem_xml import ProblemSpec, parse_problem
+from .layout import log_name_problem, nested
 
 
 SEED_RULE = "run seed = 1 + sha256('seed/experiment/planner/run') mod (2^31 - 1)"
@@ -206,10 +207,14 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
             log = e.filename
         else:
             log = spec.file.stem + (f"_{e.index + 1}" if len(spec.experiments) > 1 else "") + ".log"
-        clash = _reserved(log, spec.file.stem)
+        problem = log_name_problem(log)
+        if problem:
+            raise KauthpyError(f"the log name {log!r} {problem}; give 'filename' another name", file=file,
+                               line=e.line, element="Benchmark")
+        clash = nested([*used_logs, log])
         if clash:
-            raise KauthpyError(f"the log name {log!r} would overwrite {clash} in the results folder; give "
-                               "'filename' another name", file=file, line=e.line, element="Benchmark")
+            raise KauthpyError(f"the log names {clash[0]!r} and {clash[1]!r} cannot both be written (the first "
+                               "would be a file and a folder)", file=file, line=e.line, element="Benchmark")
         if log in used_logs:
             raise KauthpyError(f"two experiments would write the log {log}; give them 'filename' "
                                "parameters", file=file, line=e.line, element="Benchmark")
@@ -222,29 +227,6 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
         for x in exps]}
     digest = "sha256:" + hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
     return BenchmarkPlan(spec.file, tuple(exps), tuple(str(m) for m in models), resolution, digest)
-
-
-# the results folder's own files, beside the logs
-LOCK_NAME = ".kauthpy-benchmark.lock"
-REPORT_NAME = "report.html"
-CONSOLE_DIR = "console"
-PLOT_DIR = "plots"
-
-
-def _reserved(log: str, stem: str) -> str | None:
-    """What a log called `log` would overwrite among the results folder's own files, or None."""
-    name = log.replace("\\", "/")
-    if name == f"{stem}.db" or name.endswith((".db", ".db-wal", ".db-shm")):
-        return "a benchmark database"
-    if name == REPORT_NAME:
-        return "the HTML report"
-    if name == PLOT_DIR or name.startswith(PLOT_DIR + "/"):
-        return "the plots folder"
-    if name == LOCK_NAME:
-        return "the folder's lock"
-    if name == CONSOLE_DIR or name.startswith(CONSOLE_DIR + "/"):
-        return "the console output folder"
-    return None
 
 
 def jobs_of(plan: BenchmarkPlan, seed: int) -> list[Job]:

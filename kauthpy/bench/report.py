@@ -20,7 +20,7 @@ import numpy as np
 from sqlite_utils.db import NotFoundError
 
 from ..fileio import atomic_write_text
-from .plan import PLOT_DIR, REPORT_NAME
+from .layout import PLOT_DIR, REPORT_NAME
 from .store import BenchmarkStore, StoreError, only_database, settings_lines
 
 
@@ -331,17 +331,27 @@ class Report:
     logs: list[Path]
 
 
+def _check_outputs(folder: Path) -> None:
+    """Refuse before writing anything when the report or the plots folder cannot be written."""
+    if (folder / PLOT_DIR).exists() and not (folder / PLOT_DIR).is_dir():
+        raise StoreError(f"{folder / PLOT_DIR} is a file; the plots go into a folder of that name (move it away)")
+    if (folder / REPORT_NAME).is_dir():
+        raise StoreError(f"{folder / REPORT_NAME} is a folder; the HTML report is written under that name "
+                         "(move it away)")
+
+
 def build_report(folder: str | Path, database: Path | None = None) -> Report:
     """Rebuild the logs, plots and HTML report of a results folder from its database alone."""
     folder = Path(folder)
     db_path = database or only_database(folder)
-    with BenchmarkStore(db_path) as store:
-        try:
+    _check_outputs(folder)
+    try:
+        with BenchmarkStore(db_path) as store:
             summaries = summarize(store)
             logs = store.write_logs(folder)
-        except (ValueError, TypeError, KeyError, sqlite3.Error, NotFoundError) as exc:
-            raise StoreError(f"{db_path}: the database cannot be read ({exc.__class__.__name__}: {exc}); "
-                             "is it damaged?") from None
+    except (ValueError, TypeError, KeyError, IndexError, sqlite3.Error, NotFoundError) as exc:
+        raise StoreError(f"{db_path}: the database cannot be read ({exc.__class__.__name__}: {exc}); "
+                         "is it damaged?") from None
     images = {s.index: plot_experiment(s, folder / PLOT_DIR) for s in summaries}
     html = write_html(summaries, images, folder / REPORT_NAME, db_path)
     return Report(db_path, summaries, html, [p for ps in images.values() for p in ps], logs)

@@ -27,8 +27,9 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import KauthpyError
-from .plan import (CONSOLE_DIR, LOCK_NAME, SEED_RULE, BenchmarkPlan, Experiment, Job,  # noqa: F401
-                   PlannerConfig, derive_seed, jobs_of, plan_benchmark, value_text)
+from .layout import CONSOLE_DIR, LOCK_NAME
+from .plan import (SEED_RULE, BenchmarkPlan, Experiment, Job, PlannerConfig, derive_seed, jobs_of,  # noqa: F401
+                   plan_benchmark, value_text)
 from .store import BenchmarkStore, ExperimentInit, StoreError, describe, find_database
 from .zygote import PlannerRuns, Zygote, crash_values, error_payload, rebuild_error, zygote_main  # noqa: F401
 
@@ -288,16 +289,47 @@ def run_benchmark(plan: BenchmarkPlan, out_dir: str | Path, *, seed: int | None 
     if out_dir.exists() and not out_dir.is_dir():
         raise StoreError(f"output {out_dir} exists and is not a folder")
     created = not out_dir.exists()
+    locked = (out_dir / LOCK_NAME).exists()
     try:
         with _folder_lock(out_dir):
             return _run(plan, out_dir, seed, int(jobs), scheduler, runner or PlannerRuns.for_plan(plan),
                         on_event, save_console, on_start, connect_timeout)
     except BaseException:
-        if created:                 # a folder this call made and left empty goes again
-            with contextlib.suppress(OSError):
+        with contextlib.suppress(OSError):      # a lock file and a folder this call made go again
+            if not locked:
                 (out_dir / LOCK_NAME).unlink()
+            if created:
                 out_dir.rmdir()
         raise
+
+
+def _inputs(plan: BenchmarkPlan) -> list[Path]:
+    """The files a benchmark reads: the benchmark file, its problem files and their control files."""
+    from ..formats.problem_xml import parse_problem
+    from ..formats.resolve import SearchPath
+
+    files = [plan.file]
+    for e in plan.experiments:
+        for problem in {e.scene_file, *(c.problem_file for c in e.configs)}:
+            files.append(problem)
+            spec = parse_problem(problem)
+            search = SearchPath.for_problem(problem, plan.models)
+            files.extend(p for p in (search.find(n) for n in (spec.robot_controls, spec.obstacle_controls) if n)
+                         if p is not None)
+    return files
+
+
+def _refuse_overwriting_inputs(plan: BenchmarkPlan, out_dir: Path) -> None:
+    """A log must not replace one of the files the benchmark reads (with -o beside them)."""
+    logs = [out_dir / e.log_name for e in plan.experiments]
+    if not any(p.exists() for p in logs):
+        return
+    for log in logs:
+        for given in _inputs(plan):
+            with contextlib.suppress(OSError):
+                if log.exists() and log.samefile(given):
+                    raise StoreError(f"the log {log} would overwrite {given}, which the benchmark reads; give "
+                                     "'filename' another name or use another -o folder (nothing was changed)")
 
 
 def _discard(store) -> None:
@@ -314,6 +346,7 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
     if save_console if save_console is not None else any(e.spec.save_console_output for e in plan.experiments):
         console_dir = str((out_dir / CONSOLE_DIR).resolve())
     existing = find_database(out_dir, plan.digest) if out_dir.is_dir() else None  # refuse early
+    _refuse_overwriting_inputs(plan, out_dir)
     zygote = client = None
     if scheduler is None and existing is None:      # load before creating anything
         zygote = Zygote(runner, int(jobs), console_dir)

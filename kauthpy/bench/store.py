@@ -22,6 +22,7 @@ from pathlib import Path
 import sqlite_utils
 
 from ..errors import KauthpyError
+from .layout import log_name, log_name_problem, nested
 from .log import RUN_COLUMNS, RUN_PROPERTIES, STATUS_ENUM, LogExperiment, LogPlanner, column
 
 DIGEST_COLUMN = "benchmark_digest"
@@ -189,12 +190,16 @@ class BenchmarkStore:
             self.db.close()
             raise StoreError(f"{self.path} is a damaged kauthpy benchmark database: no table "
                              f"{', '.join(missing)}")
-        self._exp_ids = {int(r["experiment_index"]): int(r["id"])
-                         for r in self.db.query("SELECT id, experiment_index FROM experiments")}
-        self._planner_ids: dict[tuple[int, str], int] = {}
-        for r in self.db.query("SELECT id, experiment_index, planners FROM experiments"):
-            for name, pid in json.loads(r["planners"] or "[]"):
-                self._planner_ids[(int(r["experiment_index"]), name)] = int(pid)
+        try:
+            self._exp_ids = {int(r["experiment_index"]): int(r["id"])
+                             for r in self.db.query("SELECT id, experiment_index FROM experiments")}
+            self._planner_ids: dict[tuple[int, str], int] = {}
+            for r in self.db.query("SELECT id, experiment_index, planners FROM experiments"):
+                for name, pid in json.loads(r["planners"] or "[]"):
+                    self._planner_ids[(int(r["experiment_index"]), name)] = int(pid)
+        except BaseException:           # damaged content: leave the file as found (no -wal beside it)
+            self.close()
+            raise
 
     @classmethod
     def create_or_resume(cls, folder: Path, name: str, digest: str,
@@ -278,11 +283,24 @@ class BenchmarkStore:
         """Write every experiment's OMPL log into `folder`, from the database alone."""
         from .log import write_log
 
+        experiments = self.log_experiments()
+        for name, _ in experiments:             # the names come from a file: check them all first
+            problem = log_name_problem(name) if isinstance(name, str) else "is not a name"
+            if problem:
+                raise StoreError(f"{self.path}: an experiment's log_file {name!r} {problem}; the database is "
+                                 "damaged or not kauthpy's")
+        clash = nested(name for name, _ in experiments)
+        if clash:
+            raise StoreError(f"{self.path}: the experiments' log files {clash[0]!r} and {clash[1]!r} cannot both "
+                             "be written; the database is damaged or not kauthpy's")
         paths = []
-        for name, exp in self.log_experiments():
-            p = Path(folder) / name
-            p.parent.mkdir(parents=True, exist_ok=True)
-            paths.append(write_log(p, exp))
+        for name, exp in experiments:
+            p = Path(folder) / log_name(name)
+            try:
+                p.parent.mkdir(parents=True, exist_ok=True)
+                paths.append(write_log(p, exp))
+            except OSError as exc:
+                raise StoreError(f"cannot write the log {p}: {exc.strerror or exc}") from None
         return paths
 
     def close(self) -> None:

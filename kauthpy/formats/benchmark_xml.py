@@ -24,6 +24,7 @@ checked against the planner's parameter table when the benchmark is planned (kau
 from __future__ import annotations
 
 import math
+import posixpath
 import re
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
@@ -138,7 +139,7 @@ def _parameter_value(name: str, text: str, *, file: str, line: int):
                 or text.replace("\\", "/").rsplit("/", 1)[-1] in ("", ".")):
             raise FormatError(f"{what}: expected a relative file name inside the output folder, "
                               f"found {text!r}", file=file, line=line, element=el)
-        return text
+        return posixpath.normpath(text.replace("\\", "/"))       # './a//b.log' and 'a/b.log' are one log
     if name in ("displayProgress", "saveConsoleOutput"):
         t = text.lower()
         if t in ("true", "1", "yes"):
