@@ -127,6 +127,25 @@ def test_conf_control_file_is_found_from_the_current_directory(tmp_path):
     assert "<Controls>" not in missing.stderr
 
 
+def test_plan_and_conf_never_overwrite_a_file_the_problem_reads(tmp_path):
+    """-o and --picture, even with --force, are refused when they name the problem's control file or
+    robot URDF; the file stays as it was."""
+    import shutil
+
+    scene = tmp_path / "scene"
+    shutil.copytree(EXAMPLE.parent / "models", scene / "models")
+    shutil.copy(ROOT / "controls" / "bar_planar.cntr", scene / "bar_planar.cntr")
+    problem = scene / "doorway.xml"
+    problem.write_text(EXAMPLE.read_text().replace("../controls/bar_planar.cntr", "bar_planar.cntr"))
+    for argv, target in ((["plan", problem, "--seed", 3, "-o"], scene / "bar_planar.cntr"),
+                         (["plan", problem, "--seed", 3, "--picture"], scene / "models/robots/bar.urdf"),
+                         (["conf", problem, "--controls", "0.2 0.5 0.25", "--picture"], scene / "bar_planar.cntr")):
+        before = target.read_bytes()
+        r = run(*argv, target, "--force")
+        assert r.returncode == 2 and "is a file the problem reads" in r.stderr, r.stderr
+        assert target.read_bytes() == before
+
+
 @pytest.mark.parametrize("vector, words", [
     ("0.2 0.5", "expected 3 values"),
     ("0.2 0.5 1.5", "outside [0, 1]"),

@@ -254,3 +254,12 @@ def test_bartender_serves_two_drinks_to_two_tables(tmp_path, capsys):
     report = replay_file(out, tampconfig=TWO_DRINKS)
     assert report.ok
     assert _served(report.final_poses, "glass1", (4.2, 1.2)) and _served(report.final_poses, "glass2", (4.5, 3.7))
+
+
+@pytest.mark.parametrize("target", ["block_domain.pddl", "block.xml", "models/picker.urdf", "controls/base.cntr"])
+def test_solve_never_overwrites_a_file_it_reads_even_with_force(scene, capsys, target):
+    before = (scene / target).read_bytes()
+    code = main(["solve", str(scene / CFG_NAME), "-o", str(scene / target), "--force", "--seed", "7",
+                 "--planner", "kauthpy-astar", "-q"])
+    assert code == 2 and "is a file the tampconfig reads" in capsys.readouterr().err
+    assert (scene / target).read_bytes() == before

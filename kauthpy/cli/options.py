@@ -42,6 +42,18 @@ def add_seed(p: argparse.ArgumentParser, help: str) -> None:
     p.add_argument("--seed", type=seed_value, default=None, help=help)
 
 
+def not_an_input(out: Path | None, inputs, what: str = "the problem") -> None:
+    """Refuse an output that is one of the files a command read (even with --force)."""
+    if out is None or not out.exists():
+        return
+    for given in inputs:
+        try:
+            if Path(given).exists() and out.samefile(given):
+                raise KauthpyError(f"{out} is a file {what} reads ({given}); write the output elsewhere")
+        except OSError:
+            continue
+
+
 def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
     """The -o file, checked before any work: not a directory, its directory there, not there yet unless
     force, and none of the command's `inputs` (even with force)."""

@@ -94,6 +94,16 @@ class Problem:
         self.robot_controls = from_spec(parsed, self.robots, self.robot_controls.se3)
         return self.robot_controls
 
+    def files(self) -> list[Path]:
+        """Every file the problem was loaded from: itself, its models and meshes, its control files."""
+        out = [self.file]
+        for body in (*self.robots, *self.obstacles):
+            out.append(body.model.file)
+            out.extend(g.path for link in body.model.links for g in (*link.collision, *link.visual)
+                       if g.path is not None)
+        out.extend(Path(c.file) for c in (self.robot_controls, self.obstacle_controls) if c.file)
+        return list(dict.fromkeys(out))
+
     def robot_index(self, name: str) -> int:
         """Index of the robot with Kautham name `name`, or -1."""
         return next((i for i, r in enumerate(self.robots) if r.name == name), -1)

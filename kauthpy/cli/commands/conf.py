@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, output_file, parse_vector
+from ..options import add_json, add_models, not_an_input, output_file, parse_vector
 
 
 def add_arguments(p) -> None:
@@ -54,6 +54,7 @@ def run(args) -> int:
     problem = load_problem(args.problem, tuple(args.models))
     if args.control_file:
         problem.set_robot_controls(args.control_file)
+    not_an_input(picture, problem.files())
     for w in problem.warnings:
         print(f"warning: {w}", file=sys.stderr)
     rc = problem.robot_controls

@@ -6,7 +6,7 @@ import json
 import sys
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import add_json, add_models, add_seed, check_seconds, output_file, parse_params
+from ..options import add_json, add_models, add_seed, check_seconds, not_an_input, output_file, parse_params
 
 
 def add_arguments(p) -> None:
@@ -47,6 +47,8 @@ def run(args) -> int:
         raise KauthpyError(f"-o and --picture name the same file {out}")
     check_seconds(args.time, "--time")
     problem = load_problem(args.problem, tuple(args.models))
+    for target in (out, picture):
+        not_an_input(target, problem.files())
     for w in problem.warnings:
         print(f"warning: {w}", file=sys.stderr)
     outcome = plan(problem, planner=args.planner, params=parse_params(args.param),

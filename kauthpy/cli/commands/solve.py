@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, add_seed, check_seconds, output_file, parse_params
+from ..options import add_json, add_models, add_seed, check_seconds, not_an_input, output_file, parse_params
 
 
 def add_arguments(p) -> None:
@@ -46,8 +46,30 @@ def add_arguments(p) -> None:
     add_json(p)
 
 
+def _inputs(args) -> list[Path]:
+    """The files a solve reads, as far as they can be named without loading them: the tampconfig,
+    its PDDL files, the Kautham problem with its robot and obstacle files, every control file."""
+    from ...formats.problem_xml import parse_problem
+    from ...formats.resolve import SearchPath
+    from ...formats.tampconfig_xml import parse_tampconfig
+
+    cfg = parse_tampconfig(args.tampconfig)
+    f = cfg.files
+    files = [Path(args.tampconfig), *(r.path for r in (f.pddl_domain, f.pddl_problem, f.kautham) if r.path)]
+    names = [e.cont for e in cfg.entries if e.cont] + [r.control_file for r in cfg.robots]
+    files.extend(p for p in map(cfg.resolve_control, names) if p is not None)
+    if f.kautham.path is not None and f.kautham.path.is_file():
+        spec = parse_problem(f.kautham.path)
+        search = SearchPath.for_problem(f.kautham.path, tuple(args.models))
+        written = [e.file for e in (*spec.robots, *spec.obstacles)] + [
+            n for n in (spec.robot_controls, spec.obstacle_controls) if n]
+        files.extend(p for p in map(search.find, written) if p is not None)
+    return files
+
+
 def _check_args(args) -> Path | None:
     out = output_file(args.output, args.force, (args.tampconfig,))
+    not_an_input(out, _inputs(args), "the tampconfig")
     check_seconds(args.time, "--time")
     check_seconds(args.budget, "--budget")
     if args.replans < 0:
