@@ -160,38 +160,13 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
             report.summary.extend(f"{f.kautham.path.name}: {line}" for line in sub.summary)
             report.warnings.extend(sub.warnings)
             report.errors.extend(sub.errors)
-            _initial_objects(cfg, f.kautham.path, models, report)
+            _references(cfg, f.kautham.path, models, report)
     return report
 
 
-def _entry_references(cfg, problem, obstacles: set, report: CheckReport) -> None:
-    """Every entry's <Rob>, <Link> and <Obj> must name a robot, one of its links and an obstacle."""
-    for e in cfg.entries:
-        def bad(tag: str, message: str) -> None:
-            report.errors.append(KauthpyError(f"{e.label()}: {message}", file=str(e.file),
-                                              line=e.line_of(tag.casefold()) or e.line, element=tag))
-        rob = e.rob if e.rob is not None else 0
-        if not 0 <= rob < len(problem.robots):
-            bad("Rob", f"<Rob>{rob}</Rob>: {problem.file.name} has {len(problem.robots)} robot(s), numbered from 0")
-            continue
-        links = problem.robots[rob].model.links
-        if e.link is not None and not 0 <= e.link < len(links):
-            bad("Link", f"<Link>{e.link}</Link>: robot {problem.robots[rob].name} has links 0 to {len(links) - 1}")
-        if e.obj is not None and e.obj not in obstacles:
-            bad("Obj", f"<Obj>{e.obj}</Obj>: {problem.file.name} has no obstacle called {e.obj!r} (obstacles: "
-                       f"{', '.join(sorted(obstacles))})")
-
-
-def _initial_objects(cfg, kautham: Path, models: tuple, report: CheckReport) -> None:
-    """Every <Initial><Object kthname> must be an obstacle of the Kautham problem."""
+def _references(cfg, kautham: Path, models: tuple, report: CheckReport) -> None:
+    """Every entry's <Rob>, <Link> and <Obj>, and every <Initial><Object kthname>, must be in the problem."""
     from .model.problem import load_problem
+    from .tamp.references import reference_errors
 
-    problem = load_problem(kautham, models)
-    names = {b.name for b in problem.obstacles}
-    _entry_references(cfg, problem, names, report)
-    for o in cfg.objects:
-        if o.kthname not in names:
-            report.errors.append(KauthpyError(
-                f"<Object name={o.name!r} kthname={o.kthname!r}>: {kautham.name} has no obstacle called "
-                f"{o.kthname!r} (obstacles: {', '.join(sorted(names))})", file=str(cfg.file), line=o.line,
-                element="Object"))
+    report.errors.extend(reference_errors(cfg, load_problem(kautham, models)))

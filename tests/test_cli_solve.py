@@ -263,3 +263,16 @@ def test_solve_never_overwrites_a_file_it_reads_even_with_force(scene, capsys, t
                  "--planner", "kauthpy-astar", "-q"])
     assert code == 2 and "is a file the tampconfig reads" in capsys.readouterr().err
     assert (scene / target).read_bytes() == before
+
+
+def test_solve_refuses_what_check_refuses_in_the_problem_references(scene, capsys):
+    """An entry's <Rob> or an <Initial> kthname the Kautham problem lacks: exit 2 naming the line, as
+    kauthpy check does, before any planning."""
+    cfg = scene / CFG_NAME
+    text = cfg.read_text()
+    cfg.write_text(text.replace("<Rob>0</Rob>", "<Rob>7</Rob>", 1))
+    code, _ = solve(scene)
+    err = capsys.readouterr().err
+    assert code == 2 and "<Rob>7</Rob>: block.xml has 1 robot(s), numbered from 0" in err
+    assert main(["check", str(cfg)]) == 2
+    assert "<Rob>7</Rob>" in capsys.readouterr().err

@@ -120,6 +120,9 @@ def test_bad_input_to_validate(tmp_path, capsys):
     (tmp_path / "t.xml").write_text("<Task><Transit><Conf>1 2 x</Conf></Transit></Task>")
     assert main(["validate", str(tmp_path / "t.xml"), "--problem", str(BLOCK / "block.xml")]) == 2
     assert "expected a number, found 'x'" in capsys.readouterr().err
+    (tmp_path / "t.xml").write_text("<Task><Transit><Conf>1 2 1e308</Conf></Transit></Task>")
+    assert main(["validate", str(tmp_path / "t.xml"), "--problem", str(BLOCK / "block.xml")]) == 2
+    assert "number '1e308' is out of range (at most 1e+06 in size)" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("name, message", [
@@ -127,6 +130,7 @@ def test_bad_input_to_validate(tmp_path, capsys):
     ("link", "robot picker has no link 40 (its links are numbered 0 to "),
     ("robot", "robot index 2 is out of range (the problem's robots are numbered 0 to 0)"),
     ("width", "its Confs have 23 numbers; a Conf of this problem has "),
+    ("quaternion", "block 1, Conf 2: a base quaternion has norm 0, not 1"),
 ])
 def test_a_task_file_that_does_not_fit_its_problem_is_bad_input(written, tmp_path, capsys, name, message):
     """Exit 2 (bad input), not 1 (an invalid path): the file names what the problem lacks."""
@@ -134,7 +138,8 @@ def test_a_task_file_that_does_not_fit_its_problem_is_bad_input(written, tmp_pat
     seg = {"object": [Segment("Transfer", confs, ("nosuch",), 0, 2)],
            "link": [Segment("Transfer", confs, ("block1",), 0, 40)],
            "robot": [Segment("Transfer", confs, ("block1",), 2, 2)],
-           "width": [Segment("Transit", confs), Segment("Transit", ((0.1,) * 23,))]}[name]
+           "width": [Segment("Transit", confs), Segment("Transit", ((0.1,) * 23,))],
+           "quaternion": [Segment("Transit", (confs[0], confs[1][:3] + (0.0,) * 4 + confs[1][7:], confs[2]))]}[name]
     bad = rewrite(written, tmp_path / f"{name}.xml", seg)
     assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 2
     err = capsys.readouterr().err

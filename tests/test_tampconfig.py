@@ -358,6 +358,7 @@ def test_missing_name_and_missing_sections(tmp_path):
      "two <Graspcontrols> with grasp 'g'"),
     ("<InitControls>0.1 <b/></InitControls>", "unexpected element <b>"),
     ("<Grasptransf grasp='g'>1 2 3 0 0 0 0</Grasptransf>", "grasp 'g': the quaternion qx qy qz qw is zero"),
+    ("<Pose>1e308 2 3 0 0 1 0</Pose>", r"value 1 \('1e308'\) is out of range \(at most 1e\+06 in size\)"),
 ])
 def test_malformed_entry_children_name_file_and_line(tmp_path, child, message):
     p = write(tmp_path, minimal(f'<Pick robot="R" object="O" region="A">\n  {child}\n</Pick>'))

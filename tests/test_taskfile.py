@@ -173,8 +173,8 @@ def test_missing_task_file(tmp_path):
 
 # ----------------------------------------------------------------- round trip
 
-AWKWARD = (0.1, -0.0, 5e-324, 2.2250738585072014e-308, 1e300, -1.7976931348623157e308, math.pi,
-           1 / 3, 0.44069600105285645, 123456789012345678.0, 1e-7, 2.0 ** 53 + 2)
+AWKWARD = (0.1, -0.0, 5e-324, 2.2250738585072014e-308, 999999.9999999999, -1e6, math.pi,
+           1 / 3, 0.44069600105285645, 123456.78901234567, 1e-7, 2.0 ** 19 + 2.0 ** -33)
 
 
 def sample_task() -> TaskFile:
@@ -227,7 +227,7 @@ def test_round_trip_every_element(tmp_path):
     assert '\t<Transfer object="can" robot="0" link="14">' in lines
     assert ('\t<MultiTransfer numobjects="2" object1="can" object2="tray &quot;2&quot;" '
             'robot="1" link="3">') in lines
-    assert "\t\t<Conf> 0.1 -0.0 5e-324 2.2250738585072014e-308 1e+300  </Conf>" in lines
+    assert "\t\t<Conf> 0.1 -0.0 5e-324 2.2250738585072014e-308 999999.9999999999  </Conf>" in lines
     assert text.endswith("\t</Transit>\n</Task>")
 
 

@@ -49,7 +49,7 @@ from typing import Iterable, Mapping
 
 from ..errors import FormatError, KauthpyError
 from .resolve import SearchPath
-from .xmlio import children, parse_xml, tag
+from .xmlio import MAX_NUMBER, children, parse_xml, tag
 
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 _INT = re.compile(r"\+?\d+")
@@ -480,9 +480,9 @@ def _numbers(text: str | None, *, file, line, element: str, what: str | None = N
             raise FormatError(f"{what}: value {k + 1} is {tok!r}, not a number", file=file, line=line,
                               element=element)
         v = float(tok)
-        if not math.isfinite(v):
-            raise FormatError(f"{what}: value {k + 1} ({tok!r}) is out of range", file=file, line=line,
-                              element=element)
+        if not abs(v) <= MAX_NUMBER:
+            raise FormatError(f"{what}: value {k + 1} ({tok!r}) is out of range (at most {MAX_NUMBER:g} in size)",
+                              file=file, line=line, element=element)
         out.append(v)
     return tuple(out)
 

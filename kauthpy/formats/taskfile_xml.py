@@ -9,7 +9,6 @@ numbers as Python's shortest round-trip repr), so a written file reads back bit-
 
 from __future__ import annotations
 
-import math
 import numbers
 import re
 from dataclasses import dataclass, field
@@ -19,7 +18,7 @@ import numpy as np
 
 from ..errors import FormatError
 from ..fileio import atomic_write_text
-from .xmlio import children, parse_xml, tag
+from .xmlio import MAX_NUMBER, children, parse_xml, tag
 
 KINDS = ("Transit", "Transfer", "MultiTransfer")
 
@@ -38,9 +37,9 @@ def _floats(values, what: str) -> tuple[float, ...]:
         out = tuple(float(v) for v in values)
     except (TypeError, ValueError):
         raise FormatError(f"{what}: expected numbers, found {values!r}") from None
-    bad = [v for v in out if not math.isfinite(v)]
+    bad = [v for v in out if not abs(v) <= MAX_NUMBER]
     if bad:
-        raise FormatError(f"{what}: expected finite numbers, found {bad[0]!r}")
+        raise FormatError(f"{what}: expected finite numbers of at most {MAX_NUMBER:g} in size, found {bad[0]!r}")
     return out
 
 
@@ -162,8 +161,8 @@ def _numbers(el, file: str) -> tuple[float, ...]:
         if not _NUMBER.fullmatch(tok):
             raise _err(f"expected a number, found {tok!r}", file, el, line)
         value = float(tok)
-        if not math.isfinite(value):
-            raise _err(f"number {tok!r} is out of range", file, el, line)
+        if not abs(value) <= MAX_NUMBER:
+            raise _err(f"number {tok!r} is out of range (at most {MAX_NUMBER:g} in size)", file, el, line)
         out.append(value)
     return tuple(out)
 

@@ -37,6 +37,7 @@ from .actions import (ActionRegistry, PluginStuck, action_search_path, check_act
 from .motion_service import (KauthpyMotionService, axis_angle_pose, conf_width, flags_of, layouts_for_width,
                              link_frame, physical_key, pose_to_matrix_from, quat_pose, stage)
 from .protocol import ActionContext, ActionResult, ActionStatus, GroundAction, Segment, WorldState
+from .references import reference_errors
 from .replay import JUMP_TOLERANCE, ReplayReport, replay_task
 
 log = logging.getLogger("kauthpy.tamp")
@@ -197,6 +198,10 @@ def load_setup(tampconfig: str | Path, actions_dirs: Sequence[str | Path] = (), 
     registry = load_actions(action_search_path(tampconfig, actions_dirs), arities=arities)
     _raise_first(check_actions(registry, cfg, arities), "plugins")
     kproblem = load_problem(cfg.files.kautham.path, models)
+    wrong = reference_errors(cfg, kproblem)
+    if wrong:
+        extra = f" (and {len(wrong) - 1} more; run kauthpy check)" if len(wrong) > 1 else ""
+        raise KauthpyError(wrong[0].message + extra, file=wrong[0].file, line=wrong[0].line, element=wrong[0].element)
     params = {a.name: tuple(str(p.name).lstrip("?") for p in a.parameters) for a in domain.actions}
     return _Setup(cfg, domain, problem, registry, kproblem, params)
 

@@ -269,6 +269,13 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         world = pool.get(flags)
         res, layout = block_resolution(problem, flags, resolution)
         rows, nudged = _snap_to_bounds(layout, rows)
+        broken = _broken_quaternion(layout, rows)
+        if broken is not None:
+            k, norm = broken
+            report.issues.append(ReplayIssue("error", "shape", b, k, mismatch=True, message=(
+                f"a base quaternion has norm {norm:.6g}, not 1 (Conf rows hold unit quaternions qx qy qz qw)")))
+            rep.errors += 1
+            continue
         if nudged:
             report.issues.append(ReplayIssue("warning", "bounds", b, message=(
                 f"{nudged} value(s) lie outside their bounds by at most {BOUNDS_TOLERANCE:g}, or are base "
@@ -362,6 +369,16 @@ def _snap_to_bounds(layout, rows: np.ndarray) -> tuple[np.ndarray, int]:
             rows[np.ix_(fix, q)] = rows[np.ix_(fix, q)] / norm[fix, None]
             n += int(fix.sum())
     return rows, n
+
+
+def _broken_quaternion(layout, rows: np.ndarray) -> tuple[int, float] | None:
+    """(row index, norm) of the first base quaternion off unit length beyond QUATERNION_TOLERANCE."""
+    for q in np.asarray(layout.quat_idx, dtype=int).reshape(-1, 4):
+        norm = np.linalg.norm(rows[:, q], axis=1)
+        bad = np.flatnonzero(~(np.abs(norm - 1.0) <= QUATERNION_TOLERANCE))
+        if bad.size:
+            return int(bad[0]), float(norm[bad[0]])
+    return None
 
 
 def layouts_for_width_all(problem: Problem) -> list[Flags]:
