@@ -57,9 +57,9 @@ def test_validate_a_conf_at_1e308(tmp_path):
                     "<Conf> 1e308 1.0 0.25 0 0 0.7071067811865475 0.7071067811865476 </Conf>\n"
                     "<Conf> 0.8 1.0 0.25 0 0 0.7071067811865475 0.7071067811865476 </Conf>\n"
                     "</Transit></Task>\n")
-    r = run("validate", task, "--problem", EXAMPLE)
-    assert r.returncode == 1 and "out of bounds" in r.stderr and "internal error" not in r.stderr
-    assert "2 configurations checked" in r.stdout
+    r = run("validate", task, "--problem", EXAMPLE)                 # a number no Conf can hold: bad input
+    assert r.returncode == 2 and "internal error" not in r.stderr
+    assert f"{task}:3 <Conf>: number '1e308' is out of range (at most 1e+06 in size)" in r.stderr
 
 
 @pytest.mark.parametrize("args, words", [

@@ -84,6 +84,7 @@ def test_sweep_syntax(tmp_path):
     ('<Parameter Name="useThreads" Value="1"/>', FormatError, "Incorrect name", 5),
     ('<Parameter Name="maxtime" Value="1"/>', FormatError, "did you mean 'maxTime'", 5),
     ('<Parameter Name="maxTime" Value="fast"/>', FormatError, "expected a number", 5),
+    ('<Parameter Name="maxTime" Value="1_0"/>', FormatError, "expected a number, found '1_0'", 5),
     ('<Parameter Name="maxTime" Value="-1"/>', FormatError, "positive number of seconds", 5),
     ('<Parameter Name="maxMem" Value="0"/>', FormatError, "positive number of MB", 5),
     ('<Parameter Name="runCount" Value="-3"/>', FormatError, "whole number of runs", 5),

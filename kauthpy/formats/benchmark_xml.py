@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 from ..errors import FormatError, MissingFileError
-from .xmlio import children, parse_xml_bytes, tag
+from .xmlio import children, decimal, nonfinite_word, parse_xml_bytes, tag
 
 SAMPLER_KEY = "Sampler 0(r) 1(h) 2(sdk) 3(g)"
 SAMPLER_LABELS = ("random", "halton", "sdk", "gaussian")
@@ -119,9 +119,8 @@ def _wrapped(data: bytes, file: str) -> bytes:
 
 
 def _number(text: str, *, file: str, line: int, element: str, what: str) -> float:
-    try:
-        v = float(text)
-    except (TypeError, ValueError):
+    v = float("nan") if nonfinite_word(text) else decimal(text)
+    if v is None:
         raise FormatError(f"{what}: expected a number, found {text!r}", file=file, line=line,
                           element=element) from None
     if not math.isfinite(v):

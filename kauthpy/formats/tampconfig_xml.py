@@ -49,9 +49,8 @@ from typing import Iterable, Mapping
 
 from ..errors import FormatError, KauthpyError
 from .resolve import SearchPath
-from .xmlio import MAX_NUMBER, children, parse_xml, tag
+from .xmlio import MAX_NUMBER, NUMBER, children, parse_xml, tag
 
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 _INT = re.compile(r"\+?\d+")
 _FROM_WORDS = frozenset({"from", "source", "src", "start", "init", "origin", "orig"})
 _TO_WORDS = frozenset({"to", "target", "dest", "destination", "goal", "end"})
@@ -476,7 +475,7 @@ def _numbers(text: str | None, *, file, line, element: str, what: str | None = N
     what = what or f"<{element}>"
     out = []
     for k, tok in enumerate((text or "").split()):
-        if not _NUMBER.fullmatch(tok):
+        if not NUMBER.fullmatch(tok):
             raise FormatError(f"{what}: value {k + 1} is {tok!r}, not a number", file=file, line=line,
                               element=element)
         v = float(tok)

@@ -18,11 +18,10 @@ import numpy as np
 
 from ..errors import FormatError
 from ..fileio import atomic_write_text
-from .xmlio import MAX_NUMBER, children, parse_xml, tag
+from .xmlio import MAX_NUMBER, NUMBER, children, parse_xml, tag
 
 KINDS = ("Transit", "Transfer", "MultiTransfer")
 
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 _INT = re.compile(r"\s*\+?\d+\s*")
 _TOKEN = re.compile(r"\S+")
 _XML_ILLEGAL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
@@ -158,7 +157,7 @@ def _numbers(el, file: str) -> tuple[float, ...]:
     for m in _TOKEN.finditer(text):
         tok = m.group()
         line = (el.sourceline or 0) + text.count("\n", 0, m.start()) or None
-        if not _NUMBER.fullmatch(tok):
+        if not NUMBER.fullmatch(tok):
             raise _err(f"expected a number, found {tok!r}", file, el, line)
         value = float(tok)
         if not abs(value) <= MAX_NUMBER:

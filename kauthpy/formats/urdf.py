@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
-from .xmlio import MAX_NUMBER, attr_bounded, child, children, parse_xml, tag
+from .xmlio import MAX_NUMBER, attr_bounded, child, children, decimal, nonfinite_word, parse_xml, tag
 
 
 @dataclass(frozen=True)
@@ -74,11 +74,11 @@ def _vec(el, name: str, default: tuple[float, ...], file: str) -> tuple[float, .
                          file=file, line=el.sourceline, element=tag(el))
     out = []
     for p in parts:
-        try:
-            out.append(float(p))
-        except ValueError:
+        value = float("nan") if nonfinite_word(p) else decimal(p)
+        if value is None:
             raise ModelError(f"attribute '{name}': expected a number, found {p!r}", file=file,
                              line=el.sourceline, element=tag(el)) from None
+        out.append(value)
         if not abs(out[-1]) <= MAX_NUMBER:          # also NaN
             raise ModelError(f"attribute '{name}': expected finite numbers of at most {MAX_NUMBER:g} in size, "
                              f"found {text!r}", file=file, line=el.sourceline, element=tag(el))

@@ -77,11 +77,30 @@ def child(el, name: str):
     return None
 
 
+NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)   # a decimal number, as C reads one
+
+
+def decimal(text: str | None) -> float | None:
+    """The value of a decimal number written in ASCII ('1e-3', '.5', '-2'), else None: Python's float()
+    also takes '1_0', 'infinity' and other scripts' digits, which Kautham's C reader does not."""
+    if text is None:
+        return None
+    text = text.strip()
+    return float(text) if NUMBER.fullmatch(text) else None
+
+
+def nonfinite_word(text: str | None) -> bool:
+    """True for 'nan', 'inf', '-Infinity' and the like (a number, but not a finite one)."""
+    return (text or "").strip().lower().lstrip("+-") in ("nan", "inf", "infinity")
+
+
 def to_float(text: str | None, *, file: str, el, what: str) -> float:
     """Parse a finite float, or raise FormatError naming the element and what was found."""
-    try:
-        value = float(text)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
+    value = decimal(text)
+    if value is None:
+        if nonfinite_word(text):
+            raise FormatError(f"{what}: expected a finite number, found {text!r}", file=file,
+                              line=el.sourceline, element=tag(el))
         raise FormatError(f"{what}: expected a number, found {text!r}", file=file,
                           line=el.sourceline, element=tag(el)) from None
     if not math.isfinite(value):
