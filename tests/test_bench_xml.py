@@ -146,6 +146,11 @@ def test_malformed_files(tmp_path, text, words, line):
     ('<Sweep Values="0.1"/>', "missing attribute 'Parameter'"),
     ('<Samplers Values="random sobol"/>', "unknown sampler 'sobol'"),
     ('<Sweep Parameter="Range" Values="1"/><Sweep Parameter="Range" Values="2"/>', "already swept"),
+    ('<Sweep Parameter="Range" Values="1 1.0"/>', "values '1' and '1.0' are the same number"),
+    ('<Sweep Parameter="_Max Planning Time" Values="0.5 2"/>', "sweeping the problem's '_Max Planning Time'"),
+    ('<Sweep Parameter="Range" Values="1 2"><Sweep Parameter="Goal Bias" Values="0.1"/></Sweep>',
+     "<Sweep> holds elements"),
+    ('stray words', "text inside <Problem>"),
     ('<Grid/>', "unknown element <Grid>"),
 ])
 def test_bad_sweeps(tmp_path, body, words):

@@ -163,6 +163,9 @@ def _parameter_value(name: str, text: str, *, file: str, line: int):
     return v
 
 
+_BENCHMARK_OWNED = ("Max Planning Time",)     # problem parameters a benchmark's own settings replace
+
+
 def _sweep(el, file: str) -> SweepSpec:
     line = el.sourceline
     kind = tag(el)
@@ -193,8 +196,21 @@ def _sweep(el, file: str) -> SweepSpec:
     if not param:
         raise FormatError("missing attribute 'Parameter' (a planner parameter, e.g. Range)",
                           file=file, line=line, element=kind)
+    if param.lstrip("_") in _BENCHMARK_OWNED:
+        raise FormatError(f"<Sweep Parameter={param!r}>: a benchmark runs every planner for its own maxTime (a "
+                          "<Parameter Name=\"maxTime\">), as Kautham's does; sweeping the problem's "
+                          f"{param!r} would change nothing", file=file, line=line, element=kind)
+    seen: dict[float, str] = {}
     for w in words:
-        _number(w, file=file, line=line, element=kind, what=f"<Sweep Parameter='{param}'> value")
+        v = _number(w, file=file, line=line, element=kind, what=f"<Sweep Parameter='{param}'> value")
+        if v in seen:
+            raise FormatError(f"values {seen[v]!r} and {w!r} are the same number", file=file, line=line,
+                              element=kind)
+        seen[v] = w
+    if children(el) or (el.text or "").strip():
+        raise FormatError(f"<{kind}> holds {'elements' if children(el) else 'text'}; it takes only its "
+                          "attributes (one <Sweep> per parameter, side by side in the <Problem>)", file=file,
+                          line=line, element=kind)
     return SweepSpec(param, tuple(words), tuple(words), line, kind)
 
 
@@ -215,6 +231,9 @@ def _problem(el, base: Path, file: str) -> ProblemEntry:
     if alias and (any(c in alias for c in "\n\r[]=;,") or alias != alias.strip()):
         raise FormatError(f"PlannerAlias {alias!r} may not contain newlines or any of [ ] = ; ,",
                           file=file, line=line, element="Problem")
+    if (el.text or "").strip() or any((c.tail or "").strip() for c in children(el)):
+        raise FormatError("text inside <Problem> (it holds only <Sweep> and <Samplers> elements)", file=file,
+                          line=line, element="Problem")
     sweeps: list[SweepSpec] = []
     for c in children(el):
         if tag(c) not in ("Sweep", "Samplers"):
