@@ -12,7 +12,7 @@ import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import KauthpyError
+from .errors import KauthpyError, PlannerError
 
 
 @dataclass
@@ -34,9 +34,10 @@ class CheckReport:
 
 
 def _planner(problem, report: CheckReport) -> None:
-    from .motion.params import resolve_params
+    from .motion.params import check_range, resolve_params
     from .motion.registry import get_planner
-    from .planning import planner_params
+    from .motion.space import Layout
+    from .planning import located, planner_params, robot_layouts
 
     name = problem.planner.name
     try:
@@ -48,8 +49,10 @@ def _planner(problem, report: CheckReport) -> None:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            resolve_params(name, planner_params(problem), strict=False)
+            p = resolve_params(name, planner_params(problem), strict=False)
+            check_range(name, p.get("Range"), Layout(robot_layouts(problem)).max_extent)   # as plan does
         except KauthpyError as e:
+            e = located(e, problem, name, {}) if isinstance(e, PlannerError) else e
             e.file = e.file or str(problem.file)
             report.errors.append(e)
     report.warnings.extend(f"{problem.file}: {w.message}" for w in caught)

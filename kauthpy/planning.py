@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .collision.pybullet_world import PybulletWorld
-from .errors import QueryError
+from .errors import PlannerError, QueryError
 from .model.problem import Problem
 from .motion.params import resolve_params
 from .motion.planner import prepare_tables, solve
@@ -110,6 +110,17 @@ def planner_params(problem: Problem) -> dict[str, str]:
     return {k: v for k, v, _ in problem.planner.params}
 
 
+def located(exc: PlannerError, problem: Problem, planner: str, overrides) -> PlannerError:
+    """A planner error about one of the problem file's own parameters, placed at its <Parameter>."""
+    key = getattr(exc, "parameter", None)
+    given = {str(k).lstrip("_") for k in (overrides or {})}
+    if exc.file is None and planner == problem.planner.name and key is not None and key.lstrip("_") not in given:
+        line = next((ln for k, _, ln in problem.planner.params if k.lstrip("_") == key.lstrip("_")), None)
+        if line is not None:
+            exc.file, exc.line, exc.element = str(problem.file), line, "Parameter"
+    return exc
+
+
 def plan(problem: Problem, *, planner: str | None = None, params: dict | None = None,
          time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
          world: PybulletWorld | None = None, init_controls=None, goal_controls=None,
@@ -133,7 +144,10 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
                     warnings.simplefilter("ignore")
                     time_limit = float(resolve_params(name, merged, strict=False)["_Max Planning Time"])
             time_limit = min(time_limit, time_cap)
-        result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
+        try:
+            result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
+        except PlannerError as exc:
+            raise located(exc, problem, name, params) from None
         failures = []
         if result.path is not None and len(result.path):
             with world.pybullet_only():        # a second implementation of every check

@@ -205,3 +205,19 @@ def test_a_reader_that_goes_away_ends_the_run_quietly(tmp_path):
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=120) == 141, err
     assert "internal error" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("value, words", [("-1", "parameter 'Range' = '-1' is not valid"),
+                                          ("1e-300", "Range 1e-300 is too small for this space")])
+def test_check_and_plan_place_a_bad_file_parameter_at_its_line(tmp_path, value, words):
+    bad = tmp_path / "bad.xml"
+    text = EXAMPLE.read_text().replace('<Parameter name="Range">0.1</Parameter>',
+                                       f'<Parameter name="Range">{value}</Parameter>')
+    bad.write_text(text.replace('"models/', f'"{EXAMPLE.parent}/models/')
+                   .replace("../controls/", f"{ROOT}/controls/"))
+    line = text[:text.index('<Parameter name="Range">')].count("\n") + 1
+    for command in ("check", "plan"):
+        r = run(command, bad)
+        assert r.returncode == 2 and f"{bad}:{line} <Parameter>: " in r.stderr and words in r.stderr, r.stderr
+    r = run("plan", EXAMPLE, "--param", f"Range={value}")          # the user's override: not the file's fault
+    assert r.returncode == 2 and words in r.stderr and str(EXAMPLE) not in r.stderr

@@ -222,7 +222,11 @@ def resolve_params(planner: str, given: Mapping[str, object] | None, *, strict: 
         if canon is None:
             unknown.append(str(key))
             continue
-        out[canon] = specs[canon].coerce(raw, planner)
+        try:
+            out[canon] = specs[canon].coerce(raw, planner)
+        except PlannerError as exc:
+            exc.parameter = str(key)            # the key as given: where it came from can be told
+            raise
     if unknown:
         valid = ", ".join(repr(k) for k in specs)
         msg = f"{planner}: unknown parameter(s) {', '.join(repr(k) for k in unknown)}; valid keys: {valid}"
@@ -230,6 +234,18 @@ def resolve_params(planner: str, given: Mapping[str, object] | None, *, strict: 
             raise PlannerError(msg)
         warnings.warn(msg + " (ignored)", KauthpyWarning, stacklevel=stacklevel)
     return out
+
+
+MIN_RANGE = 1e-9    # of the space's extent: OMPL refuses edge resolutions below its double epsilon
+
+
+def check_range(planner: str, value: float | None, extent: float) -> None:
+    """PlannerError (naming the parameter 'Range') when a Range is too small for a space of this extent."""
+    if value is not None and 0 < value < MIN_RANGE * extent:
+        exc = PlannerError(f"{planner}: Range {value:g} is too small for this space (its extent is {extent:g}; "
+                           f"at least {MIN_RANGE:g} of it, {MIN_RANGE * extent:g})")
+        exc.parameter = "Range"
+        raise exc
 
 
 def simplify_mode(value: float) -> str:

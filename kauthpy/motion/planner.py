@@ -19,7 +19,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from kauthpy.errors import PlannerError
-from kauthpy.motion.params import MAX_TIME, SAMPLER, KauthpyWarning, resolve_params, simplify_mode
+from kauthpy.motion.params import MAX_TIME, SAMPLER, KauthpyWarning, check_range, resolve_params, simplify_mode
 from kauthpy.motion.native import (BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, reduce_problem, row_table, run_native,
                                    uniform_box)
 from kauthpy.motion.problem import MotionProblem
@@ -35,7 +35,6 @@ from kauthpy.motion.space import (CheckCounter, EdgeResolution, Layout, MotionCh
                                   edge_resolution, ompl_validity_fn, path_length)
 
 BACKENDS = ("auto", "python", "native")
-MIN_RANGE = 1e-9    # of the space's extent: OMPL refuses edge resolutions below its double epsilon
 _STATUS = {
     "EXACT_SOLUTION": MotionStatus.EXACT,
     "APPROXIMATE_SOLUTION": MotionStatus.APPROXIMATE,
@@ -158,10 +157,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     if not layout.weights_uniform:
         notes.append("non-uniform joint weights: kauthpy's metric uses them, OMPL's C++ side "
                      "(simplifier, C++ planners) cannot")
-    rng_value = float(p.get("Range") or 0.0)
-    if 0 < rng_value < MIN_RANGE * layout.max_extent:
-        raise PlannerError(f"{planner}: Range {rng_value:g} is too small for this space (its extent is "
-                           f"{layout.max_extent:g}; at least {MIN_RANGE:g} of it, {MIN_RANGE * layout.max_extent:g})")
+    check_range(planner, p.get("Range"), layout.max_extent)
     osp = OmplSpace(layout)
     res = edge_resolution(layout, mode=resolution, range_value=p.get("Range"), range_rule=entry.range_rule)
     leaf_lengths = osp.apply_resolution(res)

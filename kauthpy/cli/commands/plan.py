@@ -46,6 +46,9 @@ def run(args) -> int:
     if out is not None and picture is not None and out.absolute() == picture.absolute():
         raise KauthpyError(f"-o and --picture name the same file {out}")
     check_seconds(args.time, "--time")
+    if args.planner is not None and not args.planner.strip():
+        raise KauthpyError("--planner is empty; give a planner name (e.g. omplRRTConnect) or leave the option "
+                           "out to use the problem's")
     problem = load_problem(args.problem, tuple(args.models))
     for target in (out, picture):
         not_an_input(target, problem.files())
