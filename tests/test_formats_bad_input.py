@@ -117,7 +117,8 @@ def test_what_kautham_reads_once_but_the_file_gives_twice_is_warned(tmp_path):
     """A second <Query> (only the first is planned), a repeated <Limits> axis or <Parameter> (the last
     counts): the problem loads, and each gets a warning naming its line."""
     text = (PROBLEM.replace('<Limits name="X" min="0" max="1"/>',
-                            '<Limits name="X" min="0" max="1"/>\n    <Limits name="X" min="0" max="2"/>')
+                            '<Limits name="X" min="0" max="1"/>\n    <Limits name="X" min="0" max="2"/>'
+                            '\n    <Limits name="Q" min="0" max="2"/>')
             .replace('<Parameter name="Range">0.05</Parameter>',
                      '<Parameter name="Range">0.05</Parameter>\n      <Parameter name="Range">0.2</Parameter>')
             .replace(QUERY, QUERY + "\n" + QUERY))
@@ -127,9 +128,28 @@ def test_what_kautham_reads_once_but_the_file_gives_twice_is_warned(tmp_path):
     f = files["problem"]
     assert p.warnings == [
         f"{f}:5: <Limits name='X'> is given again in this <Robot>; the last one counts",
-        f"{f}:13: <Parameter name='Range'> is given again (first at line 12); the last one counts",
-        f"{f}:16: only the first <Query> is planned, as in Kautham; 1 more ignored"]
+        f"{f}:6: <Limits name='Q'> is ignored, as Kautham ignores it (X, Y and Z limit the base's position; "
+        "joint limits come from the URDF)",
+        f"{f}:14: <Parameter name='Range'> is given again (first at line 13); the last one counts",
+        f"{f}:17: only the first <Query> is planned, as in Kautham; 1 more ignored"]
     assert p.robots[0].limits[0].tolist() == [0.0, 2.0] and dict((k, v) for k, v, _ in p.planner.params)["Range"] == "0.2"
+
+
+def test_a_second_controls_or_planner_name_is_warned_and_ignored(tmp_path):
+    files = scene(tmp_path)
+    text = (PROBLEM.replace('  <Controls robot="arm.cntr"/>\n', '  <Controls robot="arm.cntr"/>\n  <Controls robot="x.cntr"/>\n')
+            .replace("<Name>omplRRTConnect</Name>", "<Name>omplRRTConnect</Name><Name>omplPRM</Name>"))
+    files["problem"].write_text(text)
+    p = load_problem(files["problem"])
+    assert p.planner.name == "omplRRTConnect" and p.robot_controls.names == ["q1", "q2"]
+    assert any("a second <Controls> is ignored, as Kautham ignores it (the first is at line 7)" in w for w in p.warnings)
+    assert any("a second planner <Name> is ignored" in w for w in p.warnings)
+
+
+def test_control_file_numbers_beyond_1e6_are_refused(tmp_path):
+    files = scene(tmp_path, "cntr", '<Control name="q1">', '<Control name="q1" eigValue="1e300">')
+    expect(lambda: load_problem(files["problem"]), FormatError, files["cntr"], element="Control",
+           words="expected a number of at most 1e+06 in size")
 
 
 def test_an_obstacle_attached_twice_names_both_lines(tmp_path):

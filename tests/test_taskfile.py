@@ -141,6 +141,11 @@ def test_conf_with_a_non_number_names_its_line(tmp_path):
     ("<MultiTransfer numobjects='2' object1='a' robot='0' link='1'/>", 3, "'object2'"),
     ("<MultiTransfer numobjects='0' robot='0' link='1'/>", 3, "'numobjects'"),
     ("<MultiTransfer object1='a' robot='0' link='1'/>", 3, "'numobjects'"),
+    ("<MultiTransfer numobjects='1' object1='a' object2='b' robot='0' link='1'/>", 3,
+     "attribute 'object2' beyond numobjects=\"1\""),
+    ("<MultiTransfer numobjects='2' object1='a' object2='a' robot='0' link='1'/>", 3, "'a' is carried twice"),
+    ("<Initialstate><Object object='a'>1 2 3 0 0 1 0</Object></Initialstate>\n"
+     "<Initialstate><Object object='a'>1 2 3 0 0 1 0</Object></Initialstate>", 4, "placed twice (first at line 3)"),
 ])
 def test_bad_task_content(tmp_path, body, line, words):
     p = write(tmp_path, task(body))

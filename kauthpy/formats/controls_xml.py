@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Iterable
 
 from ..errors import FormatError
-from .xmlio import attr_float, attr_str, children, parse_xml, tag
+from .xmlio import attr_bounded, attr_str, children, parse_xml, tag
 
 
 @dataclass(frozen=True)
@@ -50,7 +50,7 @@ def _dof(el, file: str, what: str) -> DofRef:
         raise FormatError(f"DOF name must be 'owner/dof', found {name!r}", file=file,
                           line=el.sourceline, element=tag(el))
     owner, dof = name.rsplit("/", 1)
-    return DofRef(owner, dof, attr_float(el, "value", None, file=file), el.sourceline)
+    return DofRef(owner, dof, attr_bounded(el, "value", None, file=file), el.sourceline)
 
 
 def parse_controls(path: str | Path) -> ControlSetSpec:
@@ -68,7 +68,7 @@ def parse_controls(path: str | Path) -> ControlSetSpec:
     controls: list[ControlSpec] = []
     for c in children(root, "Control"):
         name = (c.get("name") or "").strip()
-        eig = attr_float(c, "eigValue", 1.0, file=file)
+        eig = attr_bounded(c, "eigValue", 1.0, file=file)
         ctrl = ControlSpec(name, eig, tuple(_dof(e, file, "coefficient") for e in children(c)), c.sourceline)
         twin = next((o for o in controls if name and o.name == name), None)
         if twin is not None:

@@ -95,16 +95,19 @@ def _entity(el, kind: str, file: str, notes: list[str]) -> EntitySpec:
             home = tuple(attr_bounded(c, k, 0.0, file=file) for k in _HOME_KEYS)
         elif t == "Limits":
             axis = (c.get("name") or "").strip()
-            if axis in ("X", "Y", "Z"):
-                lo = attr_bounded(c, "min", None, file=file)
-                hi = attr_bounded(c, "max", None, file=file)
-                if lo > hi:
-                    raise FormatError(f"limits of {axis}: min {lo:g} above max {hi:g}", file=file, line=c.sourceline,
-                                      element="Limits")
-                if axis in limits:
-                    notes.append(f"{file}:{c.sourceline}: <Limits name='{axis}'> is given again in this "
-                                 f"<{kind.capitalize()}>; the last one counts")
-                limits[axis] = (lo, hi)
+            if axis not in ("X", "Y", "Z"):
+                notes.append(f"{file}:{c.sourceline}: <Limits name={axis!r}> is ignored, as Kautham ignores it "
+                             "(X, Y and Z limit the base's position; joint limits come from the URDF)")
+                continue
+            lo = attr_bounded(c, "min", None, file=file)
+            hi = attr_bounded(c, "max", None, file=file)
+            if lo > hi:
+                raise FormatError(f"limits of {axis}: min {lo:g} above max {hi:g}", file=file, line=c.sourceline,
+                                  element="Limits")
+            if axis in limits:
+                notes.append(f"{file}:{c.sourceline}: <Limits name='{axis}'> is given again in this "
+                             f"<{kind.capitalize()}>; the last one counts")
+            limits[axis] = (lo, hi)
         elif t == "WeightSE3":
             weight = (attr_float(c, "rho_t", 1.0, file=file), attr_float(c, "rho_r", 1.0, file=file))
             for key, w in zip(("rho_t", "rho_r"), weight):
@@ -161,6 +164,11 @@ def parse_problem(path: str | Path) -> ProblemSpec:
         raise FormatError("a problem needs at least one <Robot robot=...>", file=file,
                           line=root.sourceline, element="Problem")
     obstacles = tuple(_entity(e, "obstacle", file, notes) for e in children(root, "Obstacle"))
+    for t in ("Controls", "Planner"):
+        found = children(root, t)
+        if len(found) > 1:
+            notes.append(f"{file}:{found[1].sourceline}: a second <{t}> is ignored, as Kautham ignores it "
+                         f"(the first is at line {found[0].sourceline})")
     ctrl = child(root, "Controls")
     rc = oc = None
     cline = None
@@ -177,6 +185,10 @@ def parse_problem(path: str | Path) -> ProblemSpec:
                           element="Problem")
     params_el = child(planner_el, "Parameters")
     name_el = child(params_el, "Name") if params_el is not None else None
+    names = children(params_el, "Name") if params_el is not None else []
+    if len(names) > 1:
+        notes.append(f"{file}:{names[1].sourceline}: a second planner <Name> is ignored (the first, line "
+                     f"{names[0].sourceline}, names the planner)")
     pname = (name_el.text or "").strip() if name_el is not None else ""
     if not pname:
         raise FormatError("missing planner <Name> in <Planner><Parameters>", file=file,

@@ -191,12 +191,17 @@ def _parse_object(el, file: str) -> ObjectPose:
     return ObjectPose(name, pose, el.sourceline)
 
 
-def _parse_initialstate(el, file: str) -> list[ObjectPose]:
+def _parse_initialstate(el, file: str, seen: dict[str, int] | None = None) -> list[ObjectPose]:
     out = []
+    seen = {} if seen is None else seen
     for c in children(el):
         if c.tag != "Object":
             raise _err(f"unexpected element <{tag(c)}> in <Initialstate> (expected <Object>)", file, c)
-        out.append(_parse_object(c, file))
+        obj = _parse_object(c, file)
+        if obj.name in seen:
+            raise _err(f"<Object object={obj.name!r}> is placed twice (first at line {seen[obj.name]})", file, c)
+        seen[obj.name] = c.sourceline
+        out.append(obj)
     return out
 
 
@@ -216,6 +221,12 @@ def _parse_segment(el, file: str) -> Segment:
     elif kind == "MultiTransfer":
         k = _int_attr(el, "numobjects", file, minimum=1)
         objects = tuple(_name_attr(el, f"object{i}", file) for i in range(1, k + 1))
+        extra = sorted(a for a in el.attrib if re.fullmatch(r"object\d+", a) and not 1 <= int(a[6:]) <= k)
+        if extra:
+            raise _err(f"attribute '{extra[0]}' beyond numobjects=\"{k}\" (object1 to object{k})", file, el)
+        twice = next((o for o in objects if objects.count(o) > 1), None)
+        if twice is not None:
+            raise _err(f"object '{twice}' is carried twice", file, el)
     if kind != "Transit":
         robot, link = _int_attr(el, "robot", file), _int_attr(el, "link", file)
     rows = []
@@ -234,10 +245,11 @@ def _parse_task(root, file: str) -> TaskFile:
     if tag(root) != "Task":
         raise _err(f"expected root element <Task>, found <{tag(root)}>", file, root)
     initial: list[ObjectPose] = []
+    placed: dict[str, int] = {}
     segments: list[Segment] = []
     for c in children(root):
         if c.tag == "Initialstate":
-            initial.extend(_parse_initialstate(c, file))
+            initial.extend(_parse_initialstate(c, file, placed))
         elif c.tag in KINDS:
             segments.append(_parse_segment(c, file))
         else:
