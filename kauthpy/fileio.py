@@ -17,6 +17,20 @@ from pathlib import Path
 from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
 
 
+def not_regular(path: str | Path) -> str | None:
+    """What an existing path that is not a regular file is ('a directory', 'a device', ...), else None."""
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return None
+    if stat.S_ISREG(mode):
+        return None
+    return ("a directory" if stat.S_ISDIR(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
+            else "a pipe" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+
+
 def _umask() -> int:
     try:
         with open("/proc/self/status", encoding="ascii") as f:

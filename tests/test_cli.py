@@ -221,3 +221,14 @@ def test_check_and_plan_place_a_bad_file_parameter_at_its_line(tmp_path, value, 
         assert r.returncode == 2 and f"{bad}:{line} <Parameter>: " in r.stderr and words in r.stderr, r.stderr
     r = run("plan", EXAMPLE, "--param", f"Range={value}")          # the user's override: not the file's fault
     assert r.returncode == 2 and words in r.stderr and str(EXAMPLE) not in r.stderr
+
+
+def test_devices_are_named_as_devices_and_a_bom_is_read(tmp_path):
+    r = run("validate", "/dev/null", "--problem", EXAMPLE)
+    assert r.returncode == 2 and "/dev/null: task file expected, found a device" in r.stderr
+    r = run("conf", EXAMPLE, "--controls-file", "/dev/zero")
+    assert r.returncode == 2 and "found a device" in r.stderr
+    f = tmp_path / "c.txt"
+    f.write_bytes(b"\xef\xbb\xbf0.2 0.5 0.25\n")
+    r = run("conf", EXAMPLE, "--controls-file", f)
+    assert r.returncode == 0 and "collision-free" in r.stdout

@@ -234,3 +234,13 @@ def test_missing_file_is_a_clear_error(tmp_path):
     from kauthpy.errors import MissingFileError
     with pytest.raises(MissingFileError):
         load_domain(tmp_path / "nope.pddl")
+
+
+def test_a_leading_bom_is_read_and_a_device_is_refused(tmp_path):
+    from kauthpy.task.pddl import read_source
+
+    p = tmp_path / "d.pddl"
+    p.write_bytes(b"\xef\xbb\xbf(define (domain d))")
+    assert read_source(p) == "(define (domain d))"
+    with pytest.raises(FormatError, match="a PDDL file expected, found a device"):
+        read_source("/dev/zero")

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
+from ..fileio import not_regular
 from ..formats.urdf import GeometrySpec, UrdfSpec, parse_urdf
 from .se3 import axis_rotation, rpy_to_matrix, transform
 
@@ -119,8 +120,9 @@ def _geometry(g: GeometrySpec, urdf_dir: Path, scale: float, file: str, visual: 
             if visual:
                 missing.append(fn)
                 return None
-            raise ModelError(f"collision mesh '{g.filename}' not found (looked for {path})",
-                             file=file, line=g.line, element="mesh")
+            kind = not_regular(path)
+            found = f"{path} is {kind}, not a mesh file" if kind else f"not found (looked for {path})"
+            raise ModelError(f"collision mesh '{g.filename}': {found}", file=file, line=g.line, element="mesh")
         return Geometry("mesh", (), path.resolve(), tuple(s * scale for s in g.mesh_scale), origin)
     return Geometry(g.kind, tuple(s * scale for s in g.size), None, (scale,) * 3, origin)
 

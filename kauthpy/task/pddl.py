@@ -22,6 +22,7 @@ from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..errors import FormatError
+from ..fileio import not_regular
 from ..formats.grammar import lalr_parser
 from .pddl_ast import (Action, And, Arith, Assign, Atom, Compare, Derived, Domain, DurativeAction, Equals, Exists,
                        Expr, FHead, FluentInit, Forall, Formula, Function, Imply, InitElement, Metric, Name, Not, Num,
@@ -437,8 +438,11 @@ def _parse(text: str, start: str, file: str | None) -> Tree:
 def read_source(path: str | Path) -> str:
     """The text of a PDDL file; MissingFileError / FormatError when it cannot be read."""
     p = Path(path)
+    kind = not_regular(p)
+    if kind is not None:
+        raise FormatError(f"a PDDL file expected, found {kind}", file=str(p))
     try:
-        return p.read_text(encoding="utf-8")
+        return p.read_text(encoding="utf-8-sig")          # a leading BOM (some editors write one) is dropped
     except FileNotFoundError:
         from ..errors import MissingFileError
         raise MissingFileError(f"no such PDDL file: {p}", file=str(p)) from None

@@ -120,7 +120,7 @@ def load_plan(path: str | Path) -> Plan:
     """Read a plan file (sas_plan, *.ff, a Kairos output...)."""
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         from ..errors import MissingFileError
         raise MissingFileError(f"no such plan file: {p}", file=str(p)) from None

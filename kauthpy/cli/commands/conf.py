@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
+from ...fileio import not_regular
 from ..options import add_json, add_models, not_an_input, output_file, parse_vector
 
 
@@ -27,12 +28,13 @@ def _vectors(args) -> list[tuple[str, list[float]]]:
     if args.controls is not None:
         return [("--controls", parse_vector(args.controls, "--controls"))]
     path = Path(args.controls_file)
-    if path.is_dir():
-        raise KauthpyError(f"{path}: a controls file (one vector a line) expected, found a directory")
+    kind = not_regular(path)
+    if kind is not None:
+        raise KauthpyError(f"{path}: a controls file (one vector a line) expected, found {kind}")
     if not path.is_file():
         raise KauthpyError(f"{path}: controls file not found")
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as exc:
         raise KauthpyError(f"{path}: a text file of control vectors expected, found bytes that are not UTF-8 "
                            f"({exc.reason} at byte {exc.start})") from None
