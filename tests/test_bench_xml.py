@@ -130,6 +130,7 @@ def test_duplicate_alias(tmp_path):
     ("<Benchmark>\n<Problem File='a.xml'\n</Benchmark>", "malformed XML", 3),
     ("<Benchmark Name='a'><Problem PlannerAlias='A'/></Benchmark>", "missing attribute 'File'", 1),
     ("<!DOCTYPE x [<!ENTITY a 'b'>]><Benchmark/>", "DOCTYPE", 1),
+    ("<!-- a <!DOCTYPE in a comment is fine -->\n<!DOCTYPE x>\n<Benchmark/>", "DOCTYPE", 2),
     ("<Benchmark/> stray text", "text outside", 1),
 ])
 def test_malformed_files(tmp_path, text, words, line):

@@ -95,6 +95,9 @@ class BenchmarkSpec:
     experiments: tuple[ExperimentSpec, ...]
 
 
+_QUOTED = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>|<\?.*?\?>", re.S)   # comments, CDATA, processing instructions
+
+
 def _wrapped(data: bytes, file: str) -> bytes:
     """The file's elements inside one synthetic root, line numbers unchanged."""
     m = _DECL.match(data)
@@ -112,9 +115,10 @@ def _wrapped(data: bytes, file: str) -> bytes:
         text = body.decode(encoding)
     except (LookupError, UnicodeDecodeError) as exc:
         raise FormatError(f"cannot decode the file as {encoding}: {exc}", file=file, line=1) from None
-    if re.search(r"<!DOCTYPE", text, re.I):
+    markup = _QUOTED.sub(lambda m: "\n" * m.group(0).count("\n"), text)   # a comment may mention a DOCTYPE
+    if re.search(r"<!DOCTYPE", markup, re.I):
         raise FormatError("a DOCTYPE is not allowed in a benchmark file", file=file,
-                          line=1 + lead.count(b"\n") + text[:text.upper().find("<!DOCTYPE")].count("\n"))
+                          line=1 + lead.count(b"\n") + markup[:markup.upper().find("<!DOCTYPE")].count("\n"))
     return f"<{_WRAP}>".encode() + lead + text.encode("utf-8") + f"</{_WRAP}>".encode()
 
 
