@@ -46,7 +46,10 @@ class Quartiles:
         """'median [q1, q3]' or '-'."""
         if self.n == 0:
             return "-"
-        return f"{self.median:.{digits}f} [{self.q1:.{digits}f}, {self.q3:.{digits}f}]"
+
+        def show(v: float) -> str:
+            return f"{v:.{digits}f}" if abs(v) < 1e6 else f"{v:.{digits}g}"
+        return f"{show(self.median)} [{show(self.q1)}, {show(self.q3)}]"
 
 
 @dataclass(frozen=True)
@@ -346,13 +349,15 @@ def build_report(folder: str | Path, database: Path | None = None) -> Report:
     db_path = database or only_database(folder)
     _check_outputs(folder)
     try:
-        with BenchmarkStore(db_path) as store:
+        with BenchmarkStore(db_path) as store, np.errstate(all="ignore"):
             summaries = summarize(store)
             logs = store.write_logs(folder)
     except (ValueError, TypeError, KeyError, IndexError, sqlite3.Error, NotFoundError) as exc:
-        raise StoreError(f"{db_path}: the database cannot be read ({exc.__class__.__name__}: {exc}); "
-                         "is it damaged?") from None
-    images = {s.index: plot_experiment(s, folder / PLOT_DIR) for s in summaries}
+        what = f"{exc.__class__.__name__}: {exc}" if str(exc) else (
+            "a row it refers to is missing" if isinstance(exc, NotFoundError) else exc.__class__.__name__)
+        raise StoreError(f"{db_path}: the database cannot be read ({what}); is it damaged?") from None
+    with np.errstate(all="ignore"):         # a damaged row's 1e308 must not print numpy's warnings
+        images = {s.index: plot_experiment(s, folder / PLOT_DIR) for s in summaries}
     html = write_html(summaries, images, folder / REPORT_NAME, db_path)
     return Report(db_path, summaries, html, [p for ps in images.values() for p in ps], logs)
 
