@@ -85,6 +85,11 @@ def describe(path: Path) -> dict | None:
             return None
         rows = conn.execute(f"SELECT {DIGEST_COLUMN}, benchmark_file, seed FROM experiments").fetchall()
         runs = conn.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+    except sqlite3.OperationalError as exc:
+        if "locked" in str(exc):            # a database, held by another process: not "no database"
+            raise StoreError(f"{path} is locked by another process (a benchmark still writing it?); try again "
+                             "when it is done") from None
+        return None
     except sqlite3.Error:
         return None
     finally:
