@@ -142,17 +142,23 @@ def test_plan_task_default_planner_and_validation():
     assert [a.name for a in result.plan.actions] == ["move", "pick", "move", "place"]
 
 
+def _won_task(name: str, actions: str, objects: int, init: str = ""):
+    """A domain over (on ?x) and (won) with the given actions, and a problem of `objects` objects s0, s1, ...
+    whose goal is (won)."""
+    domain = pddl.parse_domain(f"(define (domain {name}) (:predicates (on ?x) (won)) {actions})")
+    objs = " ".join(f"s{i}" for i in range(objects))
+    problem = pddl.parse_problem(f"(define (problem p) (:domain {name}) (:objects {objs}) (:init {init})"
+                                 f" (:goal (won)))", domain)
+    return domain, problem
+
+
 def test_kauthpy_search_timeout(tmp_path):
     # 12 independent switches, goal unreachable: BFS must exhaust 4096 states; 0 s gives up at once
-    domain = pddl.parse_domain("(define (domain sw) (:predicates (on ?x) (won))"
-                               " (:action flip :parameters (?x) :precondition (not (on ?x))"
-                               " :effect (on ?x)) (:action unflip :parameters (?x)"
-                               " :precondition (on ?x) :effect (not (on ?x)))"
-                               " (:action win :parameters (?x) :precondition (and (on ?x) (not (on ?x)))"
-                               " :effect (won)))")
-    objs = " ".join(f"s{i}" for i in range(12))
-    problem = pddl.parse_problem(f"(define (problem p) (:domain sw) (:objects {objs}) (:init)"
-                                 f" (:goal (won)))", domain)
+    domain, problem = _won_task("sw", "(:action flip :parameters (?x) :precondition (not (on ?x))"
+                                " :effect (on ?x)) (:action unflip :parameters (?x)"
+                                " :precondition (on ?x) :effect (not (on ?x)))"
+                                " (:action win :parameters (?x) :precondition (and (on ?x) (not (on ?x)))"
+                                " :effect (won))", 12)
     result = registry.get("kauthpy-bfs").solve(domain, problem, time_limit=0.0)
     assert result.status is TaskStatus.TIMEOUT
     assert registry.get("kauthpy-gbfs").solve(domain, problem, 0.0).status is \
@@ -164,13 +170,9 @@ def test_kauthpy_search_time_limit_covers_grounding(planner):
     """40 objects and a 6-parameter action: 4e9 bindings to ground; the time limit stops it there."""
     import time
 
-    domain = pddl.parse_domain("(define (domain big) (:predicates (at ?x) (won))"
-                               " (:action go :parameters (?a) :precondition (won) :effect (at ?a))"
-                               " (:action hop :parameters (?a ?b ?c ?d ?e ?f) :precondition (at ?a)"
-                               " :effect (won)))")
-    objs = " ".join(f"o{i}" for i in range(40))
-    problem = pddl.parse_problem(f"(define (problem p) (:domain big) (:objects {objs}) (:init (at o0))"
-                                 f" (:goal (won)))", domain)
+    domain, problem = _won_task("big", "(:action go :parameters (?a) :precondition (won) :effect (on ?a))"
+                                " (:action hop :parameters (?a ?b ?c ?d ?e ?f) :precondition (on ?a)"
+                                " :effect (won))", 40, init="(on s0)")
     t0 = time.monotonic()
     result = registry.get(planner).solve(domain, problem, time_limit=0.5)
     assert result.status is TaskStatus.TIMEOUT and time.monotonic() - t0 < 10.0
