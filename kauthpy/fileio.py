@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import errno
 import os
+import stat
 import tempfile
 from pathlib import Path
 
@@ -19,8 +20,6 @@ from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-e
 
 def not_regular(path: str | Path) -> str | None:
     """What an existing path that is not a regular file is ('a directory', 'a device', ...), else None."""
-    import stat
-
     try:
         mode = os.stat(path).st_mode
     except OSError:

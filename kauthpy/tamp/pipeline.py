@@ -29,7 +29,7 @@ from typing import Callable, Iterator, Sequence
 import numpy as np
 
 from ..errors import KauthpyError, NoSolutionError
-from ..formats.tampconfig_xml import EntryMatchError, TampConfigSpec, check_tampconfig, parse_tampconfig
+from ..formats.tampconfig_xml import EntryMatchError, Issue, TampConfigSpec, check_tampconfig, parse_tampconfig
 from ..formats.taskfile_xml import ObjectPose, TaskFile, taskfile_to_string
 from ..model.se3 import pose_to_matrix
 from .actions import (ActionRegistry, PluginStuck, action_search_path, check_actions, load_actions, run_plugin,
@@ -198,10 +198,7 @@ def load_setup(tampconfig: str | Path, actions_dirs: Sequence[str | Path] = (), 
     registry = load_actions(action_search_path(tampconfig, actions_dirs), arities=arities)
     _raise_first(check_actions(registry, cfg, arities), "plugins")
     kproblem = load_problem(cfg.files.kautham.path, models)
-    wrong = reference_errors(cfg, kproblem)
-    if wrong:
-        extra = f" (and {len(wrong) - 1} more; run kauthpy check)" if len(wrong) > 1 else ""
-        raise KauthpyError(wrong[0].message + extra, file=wrong[0].file, line=wrong[0].line, element=wrong[0].element)
+    _raise_first([Issue.from_error(e) for e in reference_errors(cfg, kproblem)], "problem references")
     params = {a.name: tuple(str(p.name).lstrip("?") for p in a.parameters) for a in domain.actions}
     return _Setup(cfg, domain, problem, registry, kproblem, params)
 

@@ -69,7 +69,8 @@ def _inputs(args) -> list[Path]:
 
 def _check_args(args) -> Path | None:
     out = output_file(args.output, args.force, (args.tampconfig,))
-    not_an_input(out, _inputs(args), "the tampconfig")
+    if out is not None and out.exists():        # only then can --force replace an input
+        not_an_input(out, _inputs(args), "the tampconfig")
     check_seconds(args.time, "--time")
     check_seconds(args.budget, "--budget")
     if args.replans < 0:
