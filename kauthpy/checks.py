@@ -79,6 +79,11 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
     _planner(problem, report)
     with PybulletWorld(problem) as world:
         for what, c in (("init", problem.init), ("goal", problem.goal)):
+            why = rc.undefined(c)
+            if why is not None:
+                report.errors.append(KauthpyError(f"the query {what}: {why}", file=str(problem.file),
+                                                  line=problem.spec.query.line, element="Query"))
+                continue
             conf = rc.conf(c)
             outside = out_of_bounds(problem, conf)
             if outside:

@@ -83,7 +83,11 @@ def motion_problem(problem: Problem, world: PybulletWorld, init_controls=None,
     init_c = problem.init if init_controls is None else rc.check(init_controls, "init controls")
     goal_c = problem.goal if goal_controls is None else rc.check(goal_controls, "goal controls")
     init, goal = rc.conf(init_c), rc.conf(goal_c)
-    for what, conf in (("init", init), ("goal", goal)):
+    for what, c, conf in (("init", init_c, init), ("goal", goal_c, goal)):
+        why = rc.undefined(c)
+        if why is not None:
+            raise QueryError(f"the query {what}: {why}", file=str(problem.file), line=problem.spec.query.line,
+                             element="Query")
         outside = out_of_bounds(problem, conf)
         if outside:
             raise QueryError(f"the query {what} is outside the planning space: {outside}",

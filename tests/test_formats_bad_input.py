@@ -512,3 +512,15 @@ def test_truncated_and_corrupted_files_only_raise_kauthpy_errors(tmp_path, which
         except KauthpyError as e:
             assert e.file, f"variant {k}: {e!r} names no file"
         # anything else propagates and fails the test, showing the variant
+
+
+def test_controls_that_put_x1_outside_its_range_are_named_not_nan(tmp_path):
+    """Kuffner's quaternion needs X1 in [0, 1]: beyond, Kautham's conf is NaN; kauthpy says why."""
+    files = scene(tmp_path, "cntr", '<DOF name="arm/l2" value="1.0"/>',
+                  '<DOF name="arm/l2" value="1.0"/><DOF name="arm/X1" value="4"/>')
+    p = load_problem(files["problem"])                    # it loads, as in Kautham
+    with pytest.raises(ControlError) as info:
+        p.conf([0.5, 0.9])
+    assert info.value.file == str(files["cntr"])
+    assert "X1 parameter at 2.1, outside [0, 1], so its base quaternion is not a number" in info.value.message
+    assert np.all(np.isfinite(p.conf([0.5, 0.6])))

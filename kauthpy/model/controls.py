@@ -58,6 +58,16 @@ class ControlSet:
         d = np.asarray(c, dtype=float) - 0.5
         return [o + k @ d for k, o in zip(self.K, self.offsets)]
 
+    def undefined(self, c: np.ndarray) -> str | None:
+        """Why the Conf of controls `c` is not a number, or None: a base's X1 parameter outside [0, 1]
+        makes Kuffner's quaternion the square root of a negative number (in Kautham too)."""
+        for body, p, se3 in zip(self.bodies, self.params(c), self.se3):
+            if se3 and not 0.0 <= p[3] <= 1.0:
+                return (f"these controls put robot {body.name}'s X1 parameter at {p[3]:g}, outside [0, 1], so its "
+                        "base quaternion is not a number (as in Kautham); the control file's X1 coefficients "
+                        "reach beyond the rotation's range")
+        return None
+
     def within_bounds(self, c: np.ndarray) -> bool:
         """True when every used parameter is in [0,1] (Kautham's `getwithinbounds`)."""
         for p, se3 in zip(self.params(c), self.se3):

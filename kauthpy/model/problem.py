@@ -48,9 +48,14 @@ class Problem:
     def planner(self) -> PlannerSpec:
         return self.spec.planner
 
-    def conf(self, controls) -> np.ndarray:
-        """Conf row (Kautham layout) of a robot control vector."""
-        return self.robot_controls.conf(self.robot_controls.check(controls))
+    def conf(self, controls, what: str = "control vector") -> np.ndarray:
+        """Conf row (Kautham layout) of a robot control vector (ControlError when it has no number)."""
+        rc = self.robot_controls
+        c = rc.check(controls, what)
+        why = rc.undefined(c)
+        if why is not None:
+            raise ControlError(f"{what}: {why}", file=rc.file)
+        return rc.conf(c)
 
     def layout(self) -> list[tuple[bool, int]]:
         """Per robot: (base in the conf row, number of joint values)."""

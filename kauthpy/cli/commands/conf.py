@@ -64,7 +64,7 @@ def run(args) -> int:
     results = []
     with PybulletWorld(problem) as world:
         for where, c in vectors:
-            conf = rc.conf(c)
+            conf = problem.conf(c, where)
             report = world.check(conf)
             results.append({
                 "controls": c.tolist(), "conf": conf.tolist(), "within_bounds": rc.within_bounds(c),
