@@ -524,3 +524,9 @@ def test_controls_that_put_x1_outside_its_range_are_named_not_nan(tmp_path):
     assert info.value.file == str(files["cntr"])
     assert "X1 parameter at 2.1, outside [0, 1], so its base quaternion is not a number" in info.value.message
     assert np.all(np.isfinite(p.conf([0.5, 0.6])))
+
+
+def test_a_declared_utf16_on_8bit_bytes_says_so(tmp_path):
+    files = scene(tmp_path, "problem", '<?xml version="1.0"?>', '<?xml version="1.0" encoding="UTF-16"?>')
+    expect(lambda: load_problem(files["problem"]), FormatError, files["problem"], line=1,
+           words="declares encoding 'UTF-16' but its bytes are 8-bit text")

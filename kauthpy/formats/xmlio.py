@@ -22,6 +22,9 @@ def _parser() -> etree.XMLParser:
                            remove_pis=True)
 
 
+_DECLARED = re.compile(rb"<\?xml[^>]*?encoding\s*=\s*[\"']([^\"']+)[\"']")
+
+
 def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     """Parse XML bytes safely (no DTD entities, no network) and return the root element."""
     data = _BAD_VERSION.sub(rb"\g<1>1.0\g<2>", data, count=1)
@@ -30,6 +33,11 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     except etree.XMLSyntaxError as exc:
         line = exc.lineno or None
         msg = exc.msg or str(exc)
+        declared = _DECLARED.match(data)
+        if declared and data[:1] == b"<":       # 8-bit bytes under a declaration of UTF-16 or UTF-32
+            enc = declared.group(1).decode("ascii", "replace")
+            if enc.upper().replace("-", "").startswith(("UTF16", "UTF32", "UCS")):
+                msg = f"the file declares encoding {enc!r} but its bytes are 8-bit text; fix the declaration"
         raise FormatError(f"malformed XML: {msg}", file=file, line=line) from None
     if root is None:
         raise FormatError("empty XML document", file=file)
