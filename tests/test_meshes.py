@@ -329,3 +329,10 @@ def test_coordinates_beyond_reason_are_errors_and_a_zero_scale_a_warning(tmp_pat
     with pytest.warns(UserWarning, match=rf"{flat}:3: scaleFactor 0 1 1 has a zero factor"):
         mesh = load_mesh(flat)
     assert np.ptp(mesh.vertices[:, 0]) == 0.0 and np.ptp(mesh.vertices[:, 1]) == 2.0
+
+
+def test_a_zero_size_inventor_shape_warns(tmp_path):
+    flat = tmp_path / "flat_cube.iv"
+    flat.write_text(IV + "Separator {\n Cube { width 0 height 1 depth 1 }\n}\n")
+    with pytest.warns(UserWarning, match=rf"{flat}:3: a Cube of size 0 1 1 is flat"):
+        load_mesh(flat)

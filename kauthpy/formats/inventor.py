@@ -831,6 +831,9 @@ class _Walker:
     # -- shapes
 
     def _emit(self, node, kind, size, state, vertices=None, faces=None):
+        if vertices is None and any(float(v) == 0.0 for v in size):
+            _warn(f"{self.file}:{node.line}: a {node.name} of size {' '.join(f'{float(v):g}' for v in size)} is flat "
+                  "(a zero dimension): it has no volume to collide with")
         matrix = state.matrix.copy()
         matrix.flags.writeable = False
         if vertices is not None:
