@@ -66,7 +66,8 @@ def _check(args) -> None:
 
 
 def run(args) -> int:
-    if args.file == "report" and not Path("report").is_file():
+    # 'report DIR' is the subcommand; a benchmark file called 'report' takes no second argument
+    if args.file == "report" and (args.folder or not Path("report").is_file()):
         return _report(args)
     _check(args)
     from tqdm import tqdm
