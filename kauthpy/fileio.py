@@ -22,8 +22,8 @@ def not_regular(path: str | Path) -> str | None:
     """What an existing path that is not a regular file is ('a directory', 'a device', ...), else None."""
     try:
         mode = os.stat(path).st_mode
-    except OSError:
-        return None
+    except OSError as exc:
+        return "a symbolic link loop" if exc.errno == errno.ELOOP else None
     if stat.S_ISREG(mode):
         return None
     return ("a directory" if stat.S_ISDIR(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from pathlib import Path
 
 import numpy as np
@@ -151,11 +153,19 @@ class Kautham:
     # -- scene editing ----------------------------------------------------------------------
     def set_obstacle_pos(self, name: str, pose) -> None:
         """Place an obstacle at x y z ax ay az θ (axis-angle, as kauthamshell)."""
-        x, y, z, ax, ay, az, th = map(float, pose)
+        self._need()
+        try:
+            values = [float(v) for v in pose]
+        except (TypeError, ValueError):
+            raise KauthpyError(f"an obstacle pose is 7 numbers x y z ax ay az angle, found {pose!r}") from None
+        if len(values) != 7 or not all(math.isfinite(v) for v in values):
+            raise KauthpyError(f"an obstacle pose is 7 finite numbers x y z ax ay az angle, found {pose!r}")
+        x, y, z, ax, ay, az, th = values
         self.world.set_obstacle_pose(name, np.concatenate([[x, y, z], axis_angle_quat(ax, ay, az, th)]))
 
     def get_obstacle_pos(self, name: str) -> np.ndarray:
         """An obstacle's pose as x y z ax ay az θ."""
+        self._need()
         pose = self.world.obstacle_pose(name)
         return np.concatenate([pose[:3], axis_angle_from_quat(pose[3:])])
 
@@ -172,4 +182,5 @@ class Kautham:
 
     def detach_obstacle(self, obstacle: str) -> None:
         """Detach a held obstacle; it stays where it is."""
+        self._need()
         self.world.detach(obstacle)

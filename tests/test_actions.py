@@ -486,3 +486,31 @@ def test_builtins_work_when_installed_outside_the_repository(tmp_path):
     out = subprocess.run([sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(site)!r}); {code}"],
                          capture_output=True, text=True, cwd=tmp_path, check=True)
     assert out.stdout.split() == [str(site / "kauthpy" / "builtin_actions" / "MOVE.py"), "built-in"]
+
+
+def test_plugins_that_misbehave_in_odd_ways_are_named_errors(tmp_path, monkeypatch):
+    """A refine raising GeneratorExit, an ACTION whose attribute raises, a plugin that is a folder or a
+    dangling link, an import that hangs, an import that changes directory."""
+    import os
+
+    import kauthpy.tamp.actions as actions
+
+    plugin(tmp_path / "a", "MOVE.py", text="from kauthpy.tamp import Action\n"
+                                           "def refine(ctx):\n    raise GeneratorExit\n    yield\n"
+                                           "ACTION = Action(refine)\n")
+    (r,) = list(run_plugin(load_actions([tmp_path / "a"], builtins=False).get("move"),
+                           context(("move", "MADAR", "HOME", "SHELF"))))
+    assert r.status is ActionStatus.ERROR and "raised GeneratorExit in refine" in r.message
+    plugin(tmp_path / "b", "MOVE.py", text="class A:\n    name = 'move'\n    @property\n    def refine(self):\n"
+                                           "        raise RuntimeError('prop boom')\nACTION = A()\n")
+    (err,) = load_actions([tmp_path / "b"], builtins=False).errors
+    assert "ACTION cannot be read: RuntimeError: prop boom" in err.message
+    (tmp_path / "c" / "MOVE.py").mkdir(parents=True)
+    (tmp_path / "c" / "PICK.py").symlink_to(tmp_path / "nowhere.py")
+    errs = sorted(e.message for e in load_actions([tmp_path / "c"]).errors)
+    assert errs == ["action plugin is a dangling symbolic link, not a file", "action plugin is a directory, not a file"]
+    monkeypatch.setattr(actions, "IMPORT_SECONDS", 0.5)
+    plugin(tmp_path / "d", "MOVE.py", text="import os, time\nos.chdir('/')\ntime.sleep(30)\n")
+    here = os.getcwd()
+    (err,) = load_actions([tmp_path / "d"], builtins=False).errors
+    assert "did not finish importing within 0.5 s" in err.message and os.getcwd() == here

@@ -232,3 +232,14 @@ def test_devices_are_named_as_devices_and_a_bom_is_read(tmp_path):
     f.write_bytes(b"\xef\xbb\xbf0.2 0.5 0.25\n")
     r = run("conf", EXAMPLE, "--controls-file", f)
     assert r.returncode == 0 and "collision-free" in r.stdout
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--param", "Range=1_0"], "parameter 'Range' = '1_0' is not valid"),
+    (["--time", "1_0"], "argument --time: expected a number, found '1_0'"),
+    (["--seed", "\uff17"], "argument --seed: expected a non-negative integer"),
+    (["--time", "\u0661"], "argument --time: expected a number"),
+])
+def test_option_numbers_are_ascii_decimals_as_in_files(args, words):
+    r = run("plan", EXAMPLE, *args)
+    assert r.returncode == 2 and words in r.stderr, r.stderr

@@ -7,6 +7,7 @@ import importlib
 import os
 import pkgutil
 import sys
+import threading
 import warnings
 
 from .. import __version__
@@ -66,5 +67,18 @@ def main(argv: list[str] | None = None) -> int:
         return 3
 
 
+def run() -> None:
+    """The `kauthpy` program: main(), then exit even when a plugin left a thread running."""
+    code = main()
+    lingering = [t.name for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
+    if lingering:
+        print(f"warning: {len(lingering)} thread(s) still running at exit ({', '.join(lingering[:3])}; started by "
+              "an action plugin?); kauthpy exits without waiting for them", file=sys.stderr)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import re
 from pathlib import Path
 
 from ..errors import KauthpyError
+from ..formats.xmlio import decimal, nonfinite_word
 
 
 def models_dir(text: str) -> str:
@@ -26,12 +28,31 @@ def add_json(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
 
+_INTEGER = re.compile(r"[+-]?\d+", re.ASCII)
+
+
+def integer(text: str) -> int:
+    """An integer option written in ASCII digits (argparse type; int() also takes '1_0' and '７')."""
+    if not _INTEGER.fullmatch(text.strip()):
+        raise argparse.ArgumentTypeError(f"expected an integer, found {text!r}")
+    return int(text)
+
+
+def number(text: str) -> float:
+    """A number option written as a decimal (argparse type; float() also takes '1_0' and '１')."""
+    if nonfinite_word(text):
+        return float(text.strip())              # 'nan', 'inf': the option's own check names them
+    value = decimal(text)
+    if value is None:
+        raise argparse.ArgumentTypeError(f"expected a number, found {text!r}")
+    return value
+
+
 def seed_value(text: str) -> int:
     """A --seed value: a non-negative integer (argparse type)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a non-negative integer, found {text!r}") from None
+    if not _INTEGER.fullmatch(text.strip()):
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, found {text!r}")
+    value = int(text)
     if value < 0:
         raise argparse.ArgumentTypeError(f"expected a non-negative integer, found {value}")
     return value
@@ -101,16 +122,8 @@ def parse_params(items: list[str]) -> dict[str, str]:
 def parse_vector(text: str, what: str) -> list[float]:
     """Parse a whitespace- or comma-separated vector of numbers."""
     parts = text.replace(",", " ").split()
-    try:
-        return [float(t) for t in parts]
-    except ValueError:
-        bad = next(t for t in parts if not _is_float(t))
-        raise KauthpyError(f"{what}: expected numbers, found {bad!r}") from None
-
-
-def _is_float(t: str) -> bool:
-    try:
-        float(t)
-        return True
-    except ValueError:
-        return False
+    values = [float(t) if nonfinite_word(t) else decimal(t) for t in parts]
+    bad = next((t for t, v in zip(parts, values) if v is None), None)
+    if bad is not None:
+        raise KauthpyError(f"{what}: expected numbers, found {bad!r}")
+    return values

@@ -48,10 +48,11 @@ from types import MappingProxyType
 from typing import Iterable, Mapping
 
 from ..errors import FormatError, KauthpyError
+from ..fileio import not_regular
 from .resolve import SearchPath
 from .xmlio import MAX_NUMBER, NUMBER, children, parse_xml, tag
 
-_INT = re.compile(r"\+?\d+")
+_INT = re.compile(r"\+?\d+", re.ASCII)
 _FROM_WORDS = frozenset({"from", "source", "src", "start", "init", "origin", "orig"})
 _TO_WORDS = frozenset({"to", "target", "dest", "destination", "goal", "end"})
 _MAX_NAMED_ARITY = 7
@@ -759,7 +760,9 @@ def check_tampconfig(spec: TampConfigSpec) -> list[Issue]:
     f = spec.files
     for ref in (f.pddl_domain, f.pddl_problem, f.kautham):
         if ref.path is None or not ref.path.is_file():
-            issues.append(Issue.error(f"<{ref.element} name={ref.text!r}>: file not found ({ref.path})",
+            kind = not_regular(ref.path) if ref.path is not None else None
+            found = f"{ref.path} is {kind}, not a file" if kind else f"file not found ({ref.path})"
+            issues.append(Issue.error(f"<{ref.element} name={ref.text!r}>: {found}",
                                       file=file, line=ref.line, element=ref.element))
     if f.graspit is not None and (f.graspit.path is None or not f.graspit.path.is_file()):
         issues.append(Issue.warning(f"<graspit name={f.graspit.text!r}>: no such file (GraspIt! is not "

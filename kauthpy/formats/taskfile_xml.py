@@ -22,7 +22,7 @@ from .xmlio import MAX_NUMBER, NUMBER, children, parse_xml, tag
 
 KINDS = ("Transit", "Transfer", "MultiTransfer")
 
-_INT = re.compile(r"\s*\+?\d+\s*")
+_INT = re.compile(r"\s*\+?\d+\s*", re.ASCII)
 _TOKEN = re.compile(r"\S+")
 _XML_ILLEGAL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
 

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from kauthpy.errors import PlannerError
+from kauthpy.formats.xmlio import decimal
 
 INF = math.inf
 MAX_TIME = 1e6      # seconds (11 days): OMPL's deadline overflows for huge limits and stops at once
@@ -50,10 +51,14 @@ class ParamSpec:
 
     def coerce(self, raw: object, planner: str) -> float:
         """The value as a float, or PlannerError naming the key, the value and the valid range."""
-        try:
-            v = float(raw.strip()) if isinstance(raw, str) else float(raw)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            v = math.nan
+        if isinstance(raw, str):                # as a file reads it: ASCII decimals only ('1_0' is no number)
+            v = decimal(raw)
+            v = math.nan if v is None else v
+        else:
+            try:
+                v = float(raw)  # type: ignore[arg-type]
+            except (TypeError, ValueError):
+                v = math.nan
         ok = math.isfinite(v)
         if ok and self.kind in ("int", "bool") and v != int(v):
             ok = False

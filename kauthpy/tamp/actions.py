@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Iterator, Mapping
 
 from ..errors import KauthpyError, MissingFileError
+from ..fileio import not_regular
 from ..formats.tampconfig_xml import ActionEntry, Issue, TampConfigSpec, action_key
 from .protocol import ActionContext, ActionResult, ActionStatus
 
@@ -31,6 +32,7 @@ BUILTIN = "built-in"
 GIVEN = "--actions"
 BESIDE = "beside the tampconfig"
 CHECK_SECONDS = 60.0     # a plugin's check(entry, config) that runs longer is interrupted
+IMPORT_SECONDS = 60.0    # a plugin file whose import runs longer is interrupted
 
 
 class ActionPluginError(KauthpyError):
@@ -214,12 +216,20 @@ def _validate(obj, path: Path, what: str, default_name: str | None) -> tuple:
 def _load_file(path: Path, folder: ActionDir,
                rank: int) -> tuple[list[ActionPlugin], list[ActionPluginError]]:
     modname = _module_name(folder.path, path.stem)
+    cwd = os.getcwd()
     try:
-        mod = _import(path, modname)
+        with watchdog(IMPORT_SECONDS):
+            mod = _import(path, modname)
+    except PluginStuck:
+        return [], [ActionPluginError(f"action plugin did not finish importing within {IMPORT_SECONDS:g} s; it "
+                                      "was interrupted", file=path, key=action_key(path.stem), rank=rank)]
     except (Exception, SystemExit) as exc:
         return [], [ActionPluginError(f"action plugin cannot be imported: {type(exc).__name__}: {exc}",
                                       file=path, line=_error_line(exc, path), key=action_key(path.stem),
                                       rank=rank)]
+    finally:
+        if os.getcwd() != cwd:                  # importing a plugin must not move kauthpy's relative paths
+            os.chdir(cwd)
     has_one, has_many = hasattr(mod, "ACTION"), hasattr(mod, "ACTIONS")
     if has_one == has_many:
         why = "defines both ACTION and ACTIONS" if has_one else "defines neither ACTION nor ACTIONS"
@@ -240,15 +250,22 @@ def _load_file(path: Path, folder: ActionDir,
         except ValueError as exc:
             errors.append(ActionPluginError(str(exc), file=path, key=action_key(path.stem), rank=rank))
             continue
+        except (Exception, SystemExit) as exc:      # e.g. a property of ACTION that raises
+            errors.append(ActionPluginError(f"{what} cannot be read: {type(exc).__name__}: {exc}", file=path,
+                                            line=_error_line(exc, path), key=action_key(path.stem), rank=rank))
+            continue
         plugins.append(ActionPlugin(name, action_key(name), refine, check, arity, path, folder.origin,
                                     modname))
     return plugins, errors
 
 
 def _load_dir(folder: ActionDir, rank: int) -> tuple[list[ActionPlugin], list[ActionPluginError]]:
-    files = sorted(p for p in folder.path.glob("*.py") if p.is_file() and not p.name.startswith(("_", ".")))
+    named = sorted(p for p in folder.path.glob("*.py") if not p.name.startswith(("_", ".")))
+    files = [p for p in named if p.is_file()]
     plugins: list[ActionPlugin] = []
-    errors: list[ActionPluginError] = []
+    errors: list[ActionPluginError] = [                 # never a quiet fall-back to a built-in
+        ActionPluginError(f"action plugin is {not_regular(p) or 'a dangling symbolic link'}, not a file",
+                          file=p, key=action_key(p.stem), rank=rank) for p in named if not p.is_file()]
     for path in files:
         ps, es = _load_file(path, folder, rank)
         plugins.extend(ps)
@@ -349,7 +366,7 @@ def run_plugin(plugin: ActionPlugin, ctx: ActionContext) -> Iterator[ActionResul
             result = next(it)
         except StopIteration:
             return
-        except (Exception, SystemExit) as exc:
+        except (Exception, SystemExit, GeneratorExit) as exc:      # the plugin's own, not our close()
             yield ActionResult.error(_crash_message(plugin, f"refine {ctx.action}", exc))
             return
         if not isinstance(result, ActionResult):

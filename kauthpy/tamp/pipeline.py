@@ -21,6 +21,7 @@ reported solved.
 from __future__ import annotations
 
 import logging
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -348,6 +349,7 @@ class _Pipeline:
             t0 = time.perf_counter()
             # a plugin gets the budget's rest and STUCK_GRACE; one that still has not returned is stopped
             limit = None if self.time_budget is None else max(0.0, self.time_budget - self.elapsed()) + STUCK_GRACE
+            cwd = os.getcwd()
             try:
                 with watchdog(limit):
                     result = next(gen)
@@ -357,6 +359,9 @@ class _Pipeline:
                 name = plugin.file.name if plugin is not None else "the plugin"
                 raise _Budget(f"action plugin {name} did not return from {rec.action} within the time budget "
                               f"({self.time_budget:g} s and {STUCK_GRACE:g} s more); it was interrupted") from None
+            finally:
+                if os.getcwd() != cwd:          # a plugin changed directory: relative paths stay ours
+                    os.chdir(cwd)
             rec.time += time.perf_counter() - t0
             calls = self.service.calls[calls0:]
             rec.calls += len(calls)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ...errors import KauthpyError
 from ...formats.benchmark_xml import MAX_RUNS
-from ..options import add_models, add_seed, check_seconds
+from ..options import add_models, add_seed, check_seconds, integer, number
 
 
 def add_arguments(p) -> None:
@@ -24,12 +24,12 @@ def add_arguments(p) -> None:
     p.add_argument("-o", "--output", metavar="DIR", help="results folder (database, log, plots, report)")
     add_seed(p, "base seed, a non-negative integer; each run's seed derives from it (default: drawn, stored, "
                 "reused on resume)")
-    p.add_argument("--jobs", type=int, default=1, metavar="N", help="runs in parallel processes (default 1)")
+    p.add_argument("--jobs", type=integer, default=1, metavar="N", help="runs in parallel processes (default 1)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="run on a dask.distributed cluster instead of local processes")
-    p.add_argument("--runs", type=int, default=None, metavar="N",
+    p.add_argument("--runs", type=integer, default=None, metavar="N",
                    help="override every experiment's runCount")
-    p.add_argument("--max-time", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--max-time", type=number, default=None, metavar="SECONDS",
                    help="override every experiment's maxTime")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")

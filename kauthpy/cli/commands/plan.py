@@ -6,7 +6,8 @@ import json
 import sys
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import add_json, add_models, add_seed, check_seconds, not_an_input, output_file, parse_params
+from ..options import (add_json, add_models, add_seed, check_seconds,
+                       not_an_input, number, output_file, parse_params)
 
 
 def add_arguments(p) -> None:
@@ -17,7 +18,7 @@ def add_arguments(p) -> None:
     p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect)")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help='planner parameter override, e.g. --param "Range=0.1" (repeatable)')
-    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--time", type=number, default=None, metavar="SECONDS",
                    help="planning time limit (default: the file's _Max Planning Time)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")

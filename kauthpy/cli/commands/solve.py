@@ -10,11 +10,13 @@ no refinable plan exists within the budgets, 2 on bad input.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ..options import add_json, add_models, add_seed, check_seconds, not_an_input, output_file, parse_params
+from ..options import (add_json, add_models, add_seed, check_seconds, integer,
+                       not_an_input, number, output_file, parse_params)
 
 
 def add_arguments(p) -> None:
@@ -30,11 +32,11 @@ def add_arguments(p) -> None:
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help='motion-planner parameter override for every motion query, e.g. '
                         '--param "_Simplify Solution=1" (repeatable)')
-    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
+    p.add_argument("--time", type=number, default=None, metavar="SECONDS",
                    help="time limit of each motion query (default: the problem file's _Max Planning Time)")
-    p.add_argument("--budget", type=float, default=600.0, metavar="SECONDS",
+    p.add_argument("--budget", type=number, default=600.0, metavar="SECONDS",
                    help="time budget of the whole search (default 600)")
-    p.add_argument("--replans", type=int, default=20, metavar="N",
+    p.add_argument("--replans", type=integer, default=20, metavar="N",
                    help="how many times the task planner may be called again (default 20)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
@@ -105,6 +107,7 @@ def run(args) -> int:
     from ...tamp.pipeline import solve_tamp
 
     out = _check_args(args)
+    target = None if out is None else Path(os.path.abspath(out))    # fixed now, whatever a plugin does to cwd
     quiet = args.quiet or args.json
     result = solve_tamp(args.tampconfig, planner=args.planner, seed=args.seed, actions_dirs=tuple(args.actions),
                         time_budget=args.budget, replan_budget=args.replans, time_limit=args.time,
@@ -113,7 +116,7 @@ def run(args) -> int:
                         on_event=(lambda m: None) if quiet else (lambda m: print(m, flush=True)))
     written = None
     if result.solved and out is not None:
-        write_taskfile(out, result.task, force=args.force)
+        write_taskfile(target, result.task, force=args.force)
         written = str(out)
     if args.json:
         d = result.to_dict()
