@@ -144,6 +144,7 @@ def test_conf_with_a_non_number_names_its_line(tmp_path):
     ("<MultiTransfer numobjects='1' object1='a' object2='b' robot='0' link='1'/>", 3,
      "attribute 'object2' beyond numobjects=\"1\""),
     ("<MultiTransfer numobjects='2' object1='a' object2='a' robot='0' link='1'/>", 3, "'a' is carried twice"),
+    ("<Transfer object='a' robot='0' link='\uff12'/>", 3, "'link'"),
     ("<Initialstate><Object object='a'>1 2 3 0 0 1 0</Object></Initialstate>\n"
      "<Initialstate><Object object='a'>1 2 3 0 0 1 0</Object></Initialstate>", 4, "placed twice (first at line 3)"),
 ])
