@@ -302,3 +302,9 @@ def test_path_simplification_stops_at_its_time_limit():
     finally:
         og_.PathGeometric = real
     assert g.stats.timed_out and 3 <= len(calls) <= 12
+
+
+@pytest.mark.parametrize("seed", ["a", 1.5, -1, True])
+def test_a_seed_that_is_not_a_non_negative_integer_is_refused(seed):
+    with pytest.raises(PlannerError, match="seed must be a non-negative integer"):
+        solve(point2d(WALL), "omplRRTConnect", {}, seed=seed)

@@ -300,3 +300,12 @@ def test_warehouse_pick_grasps_by_inverse_kinematics():
         assert found["lateralgrasp3"] is None and "out of reach" in s.ik_failure
     finally:
         s.close()
+
+
+def test_is_valid_with_a_vector_of_the_wrong_length_is_an_error(service):
+    from kauthpy.errors import ControlError
+
+    with pytest.raises(ControlError, match="is_valid: expected 3 controls"):
+        service.is_valid([0.1] * 99)
+    assert service.is_valid([0.5, 0.15, 0.0]) in (True, False)
+    assert service.is_valid([0.5, 1.5, 0.0]) is False                # outside [0, 1]: just not valid

@@ -145,9 +145,9 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
         notes.append("_Incremental (0/1) = 1 ignored: kauthpy solves every query from scratch")
     if seed is None:
         seed = int(np.random.SeedSequence().generate_state(1)[0] & 0x7FFFFFFF)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise PlannerError(f"seed must be a non-negative integer, got {seed!r}")
     seed = int(seed)
-    if seed < 0:
-        raise PlannerError(f"seed must be a non-negative integer, got {seed}")
     # one stream of the seed's doubles for every sampler and planner (UniformStream: the same
     # numbers as the Generator, drawn a block at a time)
     rng = UniformStream(np.random.default_rng(seed))

@@ -498,6 +498,9 @@ class KauthpyMotionService:
         """True when `controls` (current control file) are inside bounds and collision-free, with each held
         object on its link as it is held where the robots are now."""
         rc = self.problem.robot_controls
+        if np.size(controls) != rc.size:            # a plugin's mistake, not an invalid configuration
+            raise ControlError(f"is_valid: expected {rc.size} controls (control file {rc.file}), found "
+                               f"{np.size(controls)}", file=rc.file)
         try:
             c = rc.check(controls)
         except ControlError:
