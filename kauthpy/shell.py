@@ -29,6 +29,11 @@ class Kautham:
         from .model.problem import load_problem
         from .planning import planner_params
 
+        if not isinstance(path, (str, Path)):
+            raise KauthpyError(f"open_problem: a problem file path expected, found {path!r}")
+        models = (models,) if isinstance(models, (str, Path)) else models
+        if not isinstance(models, (tuple, list)) or not all(isinstance(m, (str, Path)) for m in models):
+            raise KauthpyError(f"open_problem: models must be folder paths, found {models!r}")
         self.close_problem()
         self.problem = load_problem(path, tuple(models))
         self.world = PybulletWorld(self.problem)
@@ -116,6 +121,8 @@ class Kautham:
         """Choose a planner by its Kautham name, with its default parameters."""
         from .motion.registry import get_planner
 
+        if not isinstance(name, str):
+            raise KauthpyError(f"set_planner: a planner name expected (e.g. 'omplRRTConnect'), found {name!r}")
         get_planner(name)
         self.planner, self.params = name, {}
 
@@ -123,7 +130,10 @@ class Kautham:
         """Set one planner parameter by its Kautham key (validated now)."""
         from .motion.params import resolve_params
 
-        trial = dict(self.params, **{key: str(value)})
+        if not isinstance(key, str) or not key.strip():
+            raise KauthpyError(f"set_planner_parameter: a parameter name expected (e.g. 'Range'), found {key!r}")
+        trial = dict(self.params)
+        trial[key] = str(value)
         resolve_params(self.planner, trial, strict=True)
         self.params = trial
 

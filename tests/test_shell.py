@@ -1,0 +1,96 @@
+"""The Python API (kauthpy.shell.Kautham, kauthamshell's methods) on the shipped bar-through-a-doorway
+example: the README's snippet as written, queries, collision checks, planning, obstacles, errors."""
+
+from __future__ import annotations
+
+import os
+import re
+
+import numpy as np
+import pytest
+
+from kauthpy.errors import KauthpyError
+from kauthpy.shell import Kautham
+
+from corpus import ROOT
+
+EXAMPLE = ROOT / "problems" / "bar_doorway.xml"
+ACROSS_THE_WALL = [0.5, 0.5, 0.25]          # the bar through the doorway wall
+
+
+@pytest.fixture()
+def k():
+    with Kautham() as shell:
+        shell.open_problem(EXAMPLE)
+        yield shell
+
+
+def test_the_readme_snippet_runs_as_written(monkeypatch):
+    text = (ROOT / "README.md").read_text()
+    code = re.search(r"## From Python\n\n```python\n(.*?)```", text, re.S).group(1)
+    monkeypatch.chdir(ROOT)
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    assert scope["path"].shape[1] == 7 and len(scope["path"]) >= 2
+
+
+def test_queries_collisions_and_a_planned_path(k):
+    free, report = k.check_collision(ACROSS_THE_WALL)
+    assert not free and any(c.other == "two_rooms" for c in report.contacts)
+    assert k.check_collision([0.2, 0.5, 0.25])[0]
+    assert not k.set_query([0.2, 0.5, 0.25], ACROSS_THE_WALL)          # a goal in collision: unchanged
+    assert k.set_query([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])
+    assert not k.connect([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])         # straight through the wall
+    assert k.connect([0.2, 0.5, 0.25], [0.25, 0.5, 0.25])
+    k.set_planner("omplRRTConnect")
+    k.set_planner_parameter("Range", 0.1)
+    assert k.solve(seed=3)
+    path = k.get_path()
+    assert np.allclose(path[0][:2], [0.8, 1.0]) and np.allclose(path[-1][:2], [3.2, 1.0])
+    assert k.get_last_plan_computation_time() > 0
+    assert k.control_names() == ["x", "y", "yaw"]
+
+
+def test_obstacles_move_and_come_back(k):
+    home = k.get_obstacle_pos("two_rooms")
+    k.set_obstacle_pos("two_rooms", [10, 10, 0, 0, 0, 1, 0])             # the walls out of the way
+    assert k.check_collision(ACROSS_THE_WALL)[0]
+    assert np.allclose(k.get_obstacle_pos("two_rooms")[:3], [10, 10, 0])
+    k.set_obstacle_pos("two_rooms", home)
+    assert not k.check_collision(ACROSS_THE_WALL)[0]
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda k: k.set_obstacle_pos("two_rooms", [1, 2, 3]), "7 finite numbers"),
+    (lambda k: k.set_obstacle_pos("two_rooms", "abc"), "7 numbers"),
+    (lambda k: k.set_obstacle_pos("two_rooms", [np.nan] * 7), "7 finite numbers"),
+    (lambda k: k.check_collision([0.5, 0.5]), "expected 3 values"),
+    (lambda k: k.check_collision([0.5, 0.5, 1.5]), "outside [0, 1]"),
+    (lambda k: k.set_planner(["omplRRT"]), "a planner name expected"),
+    (lambda k: k.set_planner("omplNoSuch"), "omplNoSuch"),
+    (lambda k: k.set_planner_parameter(None, 1), "a parameter name expected"),
+    (lambda k: k.set_planner_parameter("Range", "1_0"), "'1_0' is not valid"),
+    (lambda k: k.solve(seed="a"), "seed must be a non-negative integer"),
+    (lambda k: k.get_path(), "no solved path"),
+])
+def test_bad_calls_are_kauthpy_errors(k, call, words):
+    with pytest.raises(KauthpyError) as info:
+        call(k)
+    assert words in info.value.message
+
+
+def test_calls_before_open_and_bad_paths(tmp_path):
+    k = Kautham()
+    for call in (lambda: k.check_collision([0.5] * 3), lambda: k.set_obstacle_pos("x", [0] * 7),
+                 lambda: k.get_obstacle_pos("x"), lambda: k.detach_obstacle("x")):
+        with pytest.raises(KauthpyError, match="no problem is open"):
+            call()
+    for path, models, words in ((None, (), "a problem file path expected"), (EXAMPLE, 5, "models must be folder"),
+                                (EXAMPLE, [None], "models must be folder"),
+                                (tmp_path / "none.xml", (), "not found")):
+        with pytest.raises(KauthpyError, match=words):
+            k.open_problem(path, models=models)
+    here = os.getcwd()
+    k.open_problem(EXAMPLE, models=str(EXAMPLE.parent / "models"))     # one folder given as a string
+    assert k.problem_opened and os.getcwd() == here
+    k.close_problem()
