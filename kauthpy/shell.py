@@ -10,6 +10,7 @@ import numpy as np
 
 from .errors import KauthpyError, QueryError
 from .model.se3 import axis_angle_from_quat, axis_angle_quat
+from .motion.params import MAX_TIME
 
 
 class Kautham:
@@ -84,6 +85,8 @@ class Kautham:
     def set_robot_controls(self, file: str | Path, init=None, goal=None) -> bool:
         """Load another robot control file (searched like the problem's), then set the query."""
         p = self._need()
+        if not isinstance(file, (str, Path)):
+            raise KauthpyError(f"set_robot_controls: a control file path expected, found {file!r}")
         p.set_robot_controls(file)
         if init is None or goal is None:
             p.init = p.goal = np.full(p.robot_controls.size, 0.5)
@@ -142,6 +145,9 @@ class Kautham:
         from .planning import plan
 
         p = self._need()
+        if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, (int, float))
+                                       or not 0 < time_limit <= MAX_TIME):
+            raise KauthpyError(f"solve: time_limit must be seconds in (0, {MAX_TIME:g}], found {time_limit!r}")
         same = self.planner == p.planner.name
         self.outcome = plan(p, planner=None if same else self.planner,
                             params=self.params if not same else None, time_limit=time_limit,

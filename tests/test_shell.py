@@ -71,6 +71,8 @@ def test_obstacles_move_and_come_back(k):
     (lambda k: k.set_planner_parameter(None, 1), "a parameter name expected"),
     (lambda k: k.set_planner_parameter("Range", "1_0"), "'1_0' is not valid"),
     (lambda k: k.solve(seed="a"), "seed must be a non-negative integer"),
+    (lambda k: k.solve(time_limit="x"), "time_limit must be seconds"),
+    (lambda k: k.set_robot_controls(None), "a control file path expected"),
     (lambda k: k.get_path(), "no solved path"),
 ])
 def test_bad_calls_are_kauthpy_errors(k, call, words):
