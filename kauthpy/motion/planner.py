@@ -132,6 +132,8 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     """
     entry = get_planner(planner)
     p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
+    if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, (int, float, np.number))):
+        raise PlannerError(f"time limit must be a positive number of seconds up to {MAX_TIME:g}, got {time_limit!r}")
     limit = float(p["_Max Planning Time"] if time_limit is None else time_limit)
     if not 0 < limit <= MAX_TIME:
         raise PlannerError(f"time limit must be a positive number of seconds up to {MAX_TIME:g}, got "
