@@ -84,7 +84,9 @@ def test_jobs_two_and_dask_equal_serial_with_real_planners(tmp_path):
 
 @pytest.mark.slow
 @needs_corpus
-def test_sigint_and_resume_with_real_planners(tmp_path):
+@pytest.mark.parametrize("sig, word, code", [(signal.SIGINT, "interrupted", 130),
+                                             (signal.SIGTERM, "terminated by SIGTERM", 143)])
+def test_sigint_and_resume_with_real_planners(tmp_path, sig, word, code):
     out = tmp_path / "o"
     args = [str(SPASSAGE / "benchmarking_RRTconnect.xml"), "-o", str(out), "--seed", "2", "--runs", "3",
             "--max-time", "60", "--no-progress"]
@@ -95,11 +97,11 @@ def test_sigint_and_resume_with_real_planners(tmp_path):
     deadline = time.monotonic() + 300
     while time.monotonic() < deadline and not (db.exists() and len(runs_of(db)) >= 2):
         time.sleep(0.1)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert proc.returncode == code, err
     kept = runs_of(db)
-    assert f"interrupted: {len(kept)} finished run(s) kept" in err
+    assert f"{word}: {len(kept)} finished run(s) kept" in err
     r = cli(*args)
     assert r.returncode == 0, r.stderr
     assert f"kept {len(kept)} finished run(s), {9 - len(kept)} to run" in r.stderr

@@ -31,10 +31,10 @@ def script(tmp_path: Path, name: str, body: str) -> Path:
 
 
 def sleeper(tmp_path: Path) -> tuple[Path, Path]:
-    """A 'planner' that records its pid (= its process group), starts a child and sleeps."""
+    """A 'planner' that records its process group, starts a child and sleeps."""
     pidfile = tmp_path / "pgid"
     exe = script(tmp_path, "sleepy-planner", f"""\
-        echo $$ > {pidfile}
+        sed 's/.*) //' /proc/$$/stat | cut -d' ' -f3 > {pidfile}
         sleep 300 &
         echo "searching..."
         sleep 300
@@ -207,3 +207,70 @@ def test_fast_downward_wrapper_with_a_crashing_or_missing_driver(tmp_path):
     assert "fast-downward crashed" in result.message and "Segmentation fault" in result.message
     with pytest.raises(PlannerNotFoundError):
         FastDownward(driver=tmp_path / "missing-driver").solve(domain, problem, 10)
+
+
+def _runner_process(exe: Path, pidfile: Path, prelude: str = "", time_limit: float = 300,
+                    body: str = "{run}"):
+    """A Python process running a sleepy planner; returns it once the planner is up, with its group."""
+    run = f"runner.run('sleepy', [{str(exe)!r}], time_limit={time_limit})"
+    code = "from kauthpy.task import runner\n" + prelude + "\n" + body.format(run=run) + "\n"
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1],
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while not (pidfile.exists() and pidfile.read_text().strip()) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    return proc, int(pidfile.read_text())
+
+
+def _gone_within(pgid: int, seconds: float) -> bool:
+    deadline = time.monotonic() + seconds
+    while live_members(pgid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return live_members(pgid) == []
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGHUP])
+def test_no_planner_outlives_a_killed_kauthpy(tmp_path, sig):
+    exe, pidfile = sleeper(tmp_path)
+    proc, pgid = _runner_process(exe, pidfile)
+    assert live_members(pgid)                           # the planner and its child are running
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    assert proc.returncode == -sig                      # no cleanup code of ours ran
+    assert _gone_within(pgid, 5)                        # the guard saw us go and killed the group
+
+
+def test_no_planner_outlives_a_stopped_kauthpy(tmp_path):
+    exe, pidfile = sleeper(tmp_path)
+    # the guard's deadline 0.5 s after the start (limit + grace + margin), the runner's own at 5 s
+    proc, pgid = _runner_process(exe, pidfile, "runner._GUARD_MARGIN = -5.0", time_limit=5)
+    proc.send_signal(signal.SIGSTOP)                    # alive, but it never reaches its own timeout
+    try:
+        assert _gone_within(pgid, 3)                    # the guard's own deadline ended the group
+    finally:
+        proc.send_signal(signal.SIGCONT)
+        proc.wait(timeout=30)
+
+
+def test_sigterm_under_the_cli_handler_cleans_up_as_ctrl_c(tmp_path):
+    exe, pidfile = sleeper(tmp_path)
+    prelude = "import sys\nfrom kauthpy.cli.signals import catch_termination, stopped\ncatch_termination()"
+    body = ("try:\n    {run}\nexcept KeyboardInterrupt:\n    word, code = stopped()\n"
+            "    print(word, 'live', sorted(runner._LIVE), file=sys.stderr)\n    sys.exit(code)")
+    proc, pgid = _runner_process(exe, pidfile, prelude, body=body)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 143 and "terminated by SIGTERM live []" in err, err
+    assert_group_gone(pgid)                             # killed and reaped by run()'s own cleanup
+
+
+def test_an_executable_that_cannot_be_started_is_named(tmp_path):
+    exe = script(tmp_path, "bad-interpreter", "")
+    exe.write_text("#!/nonexistent/interpreter\n")
+    with pytest.raises(PlannerNotFoundError, match=r"cannot start .*bad-interpreter.*: No such file"):
+        runner.run("bad", [exe], time_limit=10)
+    garbage = tmp_path / "garbage"
+    garbage.write_bytes(b"\x7fELF not really")
+    garbage.chmod(0o755)
+    with pytest.raises(PlannerNotFoundError, match="Exec format error"):
+        runner.run("bad", [garbage], time_limit=10)

@@ -13,6 +13,7 @@ import warnings
 from .. import __version__
 from ..errors import KauthpyError
 from . import commands
+from .signals import catch_termination, stopped
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -51,8 +52,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
+        word, code = stopped()
+        print(word, file=sys.stderr)
+        return code
     except BrokenPipeError:            # the reader went away (`kauthpy plan ... --json | head`)
         try:
             sys.stdout = open(os.devnull, "w")   # nothing more to flush at exit
@@ -69,6 +71,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def run() -> None:
     """The `kauthpy` program: main(), then exit even when a plugin left a thread running."""
+    catch_termination()
     code = main()
     lingering = [t.name for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
     if lingering:

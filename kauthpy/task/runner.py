@@ -3,7 +3,9 @@
 `run()` writes the input files into a fresh temporary folder, starts the command there in its own
 session (so its process group holds the planner and every child it starts), waits at most
 `time_limit` seconds, and then kills the whole group: on a timeout, on KeyboardInterrupt or any
-other exception, and after a normal exit too (stragglers). While a run is live this process is a
+other exception, and after a normal exit too (stragglers). The group's leader is a small guard
+(`guard.py`) that starts the planner and kills the group itself when this process goes away
+without doing so (SIGKILL, a crash) or stops answering past the limit, so no planner outlives us. While a run is live this process is a
 child subreaper (Linux), so grandchildren orphaned by the kill are reparented here and reaped
 instead of lingering as zombies. Live groups are also killed at interpreter exit. Stdout and
 stderr go to files in the folder (no pipe can fill up), come back in the result, and the folder
@@ -27,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Collection, Mapping, Sequence
 
+from . import guard
 from .errors import PlannerCrashError, PlannerNotFoundError, PlannerTimeoutError
 
 # The one mutable module global: process groups of live runs, for the atexit cleanup.
@@ -35,6 +38,7 @@ _LOCK = threading.Lock()
 _PR_SET_CHILD_SUBREAPER = 36
 _TERM_GRACE = 0.5            # seconds between SIGTERM and SIGKILL on a timeout
 _REAP_WAIT = 2.0             # seconds to wait for a killed group to disappear
+_GUARD_MARGIN = 5.0          # the guard's own deadline: the time limit, the grace and this
 
 
 @dataclass(frozen=True)
@@ -188,11 +192,9 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
         start = time.monotonic()
         with open(out_path, "wb") as out, open(err_path, "wb") as err:
             try:
-                proc = _start(argv, folder, out, err, env)
+                proc, watch = _start(argv, folder, out, err, env, time_limit)
             except (FileNotFoundError, PermissionError, OSError) as e:
-                raise PlannerNotFoundError(f"task planner {planner}: cannot start {argv[0]!r}: "
-                                           f"{e.strerror or e}" + (f"; {hint}" if hint else ""),
-                                           planner=planner) from None
+                raise _cannot_start(planner, argv, e.strerror or str(e), hint) from None
         pgid = proc.pid
         _register(pgid, planner)
         timed_out = False
@@ -212,8 +214,14 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
                 proc.wait()
             _reap_group(pgid, time.monotonic() + _REAP_WAIT)
             _unregister(pgid)
+            if watch is not None:
+                os.close(watch)
         elapsed = time.monotonic() - start
         stdout, stderr = _read(out_path), _read(err_path)
+        if proc.returncode == guard.EXEC_ERROR_CODE and stderr.startswith(guard.EXEC_ERROR):
+            errno = stderr[len(guard.EXEC_ERROR):].split()[0]
+            raise _cannot_start(planner, argv, os.strerror(int(errno)) if errno.isdigit() else errno,
+                                hint)
         files = {p.name: _read(p) for pattern in outputs for p in sorted(folder.glob(pattern))
                  if p.is_file()}
         if keep_dir is not None:
@@ -249,6 +257,26 @@ def _wait(proc: subprocess.Popen, timeout: float) -> int:
     return proc.wait()
 
 
-def _start(argv, folder: Path, out, err, env) -> subprocess.Popen:
-    return subprocess.Popen(argv, cwd=folder, stdin=subprocess.DEVNULL, stdout=out, stderr=err,
-                            start_new_session=True, env=dict(env) if env is not None else None)
+def _cannot_start(planner: str, argv: Sequence[str], why: str, hint: str) -> PlannerNotFoundError:
+    return PlannerNotFoundError(f"task planner {planner}: cannot start {argv[0]!r}: {why}"
+                                + (f"; {hint}" if hint else ""), planner=planner)
+
+
+def _start(argv, folder: Path, out, err, env, time_limit: float) -> tuple[subprocess.Popen, int | None]:
+    """Start argv under the guard, in a session of its own; the guard holds a pipe we never write."""
+    env = dict(env) if env is not None else None
+    if not sys.executable:                                  # pragma: no cover - embedded Python
+        return subprocess.Popen(argv, cwd=folder, stdin=subprocess.DEVNULL, stdout=out, stderr=err,
+                                start_new_session=True, env=env), None
+    rd, wr = os.pipe()
+    try:
+        backstop = max(time_limit, 0.0) + _TERM_GRACE + _GUARD_MARGIN
+        proc = subprocess.Popen([sys.executable, "-I", "-S", guard.__file__, str(rd), repr(backstop),
+                                 "--", *argv], cwd=folder, stdin=subprocess.DEVNULL, stdout=out,
+                                stderr=err, start_new_session=True, env=env, pass_fds=(rd,))
+    except BaseException:
+        os.close(wr)
+        raise
+    finally:
+        os.close(rd)
+    return proc, wr

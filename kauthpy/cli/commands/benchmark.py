@@ -15,6 +15,7 @@ from pathlib import Path
 from ...errors import KauthpyError
 from ...formats.benchmark_xml import MAX_RUNS
 from ..options import add_models, add_seed, check_seconds, integer, number
+from ..signals import stopped
 
 
 def add_arguments(p) -> None:
@@ -108,9 +109,10 @@ def run(args) -> int:
         if bar is not None:
             bar.close()
     if outcome.interrupted:
-        print(f"interrupted: {outcome.kept + outcome.ran} finished run(s) kept in {outcome.database} "
+        word, code = stopped()
+        print(f"{word}: {outcome.kept + outcome.ran} finished run(s) kept in {outcome.database} "
               f"({outcome.ran} new); run the same command again to resume", file=sys.stderr)
-        return 130
+        return code
     rep = build_report(out, outcome.database)
     print(summary_table(rep.summaries), end="")
     print(f"stored {outcome.kept + outcome.ran} of {outcome.total} runs "
