@@ -177,3 +177,34 @@ def test_a_moved_convex_part_moves_its_triangles_too(tmp_path):
             want = [triangles.is_valid(r) for r in rows]
             assert [world.is_valid(r) for r in rows] == want
             assert set(want) == ({True} if x in (0.0, 5.0) else {True, False})
+
+
+def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tmp_path, monkeypatch):
+    """A second world reads an obstacle's convex parts from the cache, the same arrays and the same
+    verdicts; a damaged cache file is computed again, not an error."""
+    import kauthpy.collision.hulls as hulls
+    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
+    problem = load_problem(tmp_path / "p.xml")
+    rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
+    with PybulletWorld(problem, cache_dir=tmp_path) as world:
+        want = [world.is_valid(r) for r in rows]
+    kept = list(tmp_path.glob("solids-*.npz"))
+    assert len(kept) == 1 and set(want) == {True, False}
+    link = problem.obstacles[0].model.links[0]
+    computed = solid_parts(hulls.link_trimesh(link))
+    calls = []
+    monkeypatch.setattr(hulls, "solid_parts", lambda mesh: calls.append(1) or computed)
+    cache = hulls.HullCache(tmp_path)
+    solids, rest = cache.solid_parts(link, hulls.link_trimesh(link))
+    assert not calls and len(solids) == len(computed[0]) == 1
+    (hv, hf), part = solids[0]
+    (cv, cf), cpart = computed[0][0]
+    assert np.array_equal(hv, cv) and np.array_equal(hf, cf)
+    assert np.array_equal(part.vertices, cpart.vertices) and np.array_equal(part.faces, cpart.faces)
+    assert (rest is None) == (computed[1] is None)
+    with PybulletWorld(problem, cache_dir=tmp_path) as again:
+        assert [again.is_valid(r) for r in rows] == want and not calls
+    kept[0].write_bytes(kept[0].read_bytes()[:40])                 # a truncated file
+    with PybulletWorld(problem, cache_dir=tmp_path) as damaged:
+        assert [damaged.is_valid(r) for r in rows] == want and calls == [1]

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import tempfile
 import warnings
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -136,6 +138,18 @@ class HullCache:
         if not path.is_file():
             _write_obj(path, pieces)
         return path
+
+    def solid_parts(self, link: Link, mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimesh]],
+                                                                      trimesh.Trimesh | None]:
+        """`solid_parts(mesh)` of a link's collision mesh (`link_trimesh(link)`), kept on disk."""
+        path = self.dir / f"solids-{self._key(link, 0.0)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-{MAX_SOLIDS}.npz"
+        kept = _read_solids(path)
+        if kept is not None:
+            solids, rest, plain = kept
+            return ([], mesh) if plain else (solids, rest)
+        solids, rest = solid_parts(mesh)
+        _write_solids(path, solids, rest)
+        return solids, rest
 
     def _key(self, link: Link, tolerance: float) -> str:
         h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{tolerance!r}|"
@@ -340,6 +354,40 @@ def _vhacd(mesh: trimesh.Trimesh) -> list[Piece]:
     if isinstance(parts, dict):
         parts = [parts]
     return [_hull(trimesh.Trimesh(**p)) for p in parts]
+
+
+def _write_solids(path: Path, solids: list[tuple[Piece, trimesh.Trimesh]], rest: trimesh.Trimesh | None) -> None:
+    """Keep what solid_parts found: no solids (the mesh stays whole), or each solid's hull and part and the rest."""
+    arrays: dict[str, np.ndarray] = {"solids": np.array(len(solids)), "rest": np.array(rest is not None)}
+    for k, ((v, f), part) in enumerate(solids):
+        arrays.update({f"hull_v{k}": v, f"hull_f{k}": f, f"part_v{k}": part.vertices, f"part_f{k}": part.faces})
+    if solids and rest is not None:
+        arrays.update(rest_v=rest.vertices, rest_f=rest.faces)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
+        os.replace(tmp, path)
+    except OSError:                  # a full or read-only cache: computed again next time
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+
+
+def _read_solids(path: Path):
+    """(solids, rest, plain) as _write_solids kept them, or None when there is no readable file."""
+    def mesh(v, f):
+        return trimesh.Trimesh(np.asarray(v, float), np.asarray(f, np.int64), process=False)
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            count, has_rest = int(data["solids"]), bool(data["rest"])
+            if not count:
+                return [], None, True
+            solids = [((np.asarray(data[f"hull_v{k}"], float), np.asarray(data[f"hull_f{k}"], np.int64)),
+                       mesh(data[f"part_v{k}"], data[f"part_f{k}"])) for k in range(count)]
+            rest = mesh(data["rest_v"], data["rest_f"]) if has_rest else None
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return None
+    return solids, rest, False
 
 
 def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> None:

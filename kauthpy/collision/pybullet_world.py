@@ -57,7 +57,7 @@ from .contacts import (BREAKING, MARGIN, STATIC_GROUP, STATIC_MASK, TRUST, Certa
 from .cspace import SliceTable, band, build_table, slice_polytopes
 from .fastcheck import CompiledChecker, Held, RobotSpec, prepare, self_pairs
 from .fastcheck import available as compiled_available
-from .hulls import TOLERANCE, HullCache, link_trimesh, solid_parts
+from .hulls import TOLERANCE, HullCache, link_trimesh
 from .world import CollisionReport, Contact
 
 HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
@@ -244,7 +244,7 @@ class PybulletWorld:
             p.changeDynamics(bid, -1, collisionMargin=margin, physicsClientId=cid)
             return bid
 
-        solids, rest = solid_parts(mesh) if self._solids else ([], mesh)
+        solids, rest = self._hulls.solid_parts(link, mesh) if self._solids else ([], mesh)
         out = []
         for k, (piece, part) in enumerate(solids):
             path = self._hulls.write_obj([piece], tag="solid")
