@@ -23,6 +23,7 @@ import time
 EXEC_ERROR = "kauthpy-guard: exec failed errno"    # first stderr line when ARGV cannot be started
 EXEC_ERROR_CODE = 127
 _POLL = 0.05
+_LONGEST = 1e5          # seconds in one poll() (its milliseconds must fit a C int)
 
 
 def _ignore(signum, frame):
@@ -56,6 +57,10 @@ def _wait(pid, watch_fd, deadline):
         pidfd = os.pidfd_open(pid)
     except (AttributeError, OSError):
         pidfd = None
+    poller = select.poll()
+    for fd in (watch_fd, pidfd):
+        if fd is not None:
+            poller.register(fd, select.POLLIN)
     while True:
         done, status = os.waitpid(pid, os.WNOHANG)
         if done:
@@ -63,9 +68,8 @@ def _wait(pid, watch_fd, deadline):
         left = deadline - time.monotonic()
         if left <= 0:
             os.killpg(0, signal.SIGKILL)
-        fds = [watch_fd] + ([pidfd] if pidfd is not None else [])
-        timeout = min(left, _POLL) if pidfd is None else (None if left == float("inf") else left)
-        ready = select.select(fds, [], [], timeout)[0]
+        timeout = min(left, _POLL if pidfd is None else _LONGEST)
+        ready = [fd for fd, _ in poller.poll(timeout * 1000.0)]
         if watch_fd in ready:
             os.killpg(0, signal.SIGKILL)
 
