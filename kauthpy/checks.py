@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import KauthpyError, PlannerError
+from .fileio import regular
 
 
 @dataclass
@@ -132,14 +133,14 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
     report.summary.append(f"tampconfig: {len(cfg.entries)} action entries, {len(cfg.objects)} objects, "
                           f"{len(cfg.robots)} robot(s) in <Initial>")
     domain = problem = None
-    if f.pddl_domain.path is not None and f.pddl_domain.path.is_file():
+    if f.pddl_domain.path is not None and regular(f.pddl_domain.path):
         try:
             domain = pddl.load_domain(f.pddl_domain.path)
             report.summary.append(f"PDDL domain {f.pddl_domain.path.name}: {len(domain.actions)} actions "
                                   f"({', '.join(a.name for a in domain.actions)})")
         except KauthpyError as e:
             report.errors.append(e)
-    if domain is not None and f.pddl_problem.path is not None and f.pddl_problem.path.is_file():
+    if domain is not None and f.pddl_problem.path is not None and regular(f.pddl_problem.path):
         try:
             problem = pddl.load_problem(f.pddl_problem.path, domain)
             report.summary.append(f"PDDL problem {f.pddl_problem.path.name}: {len(problem.objects)} objects")
@@ -159,7 +160,7 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
         for issue in check_actions(registry, cfg, arities):
             (report.errors.append(_issue_error(issue)) if issue.level == "error"
              else report.warnings.append(str(issue)))
-    if f.kautham.path is not None and f.kautham.path.is_file():
+    if f.kautham.path is not None and regular(f.kautham.path):
         try:
             sub = check_problem(f.kautham.path, models)
         except KauthpyError as e:

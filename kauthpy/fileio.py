@@ -18,16 +18,35 @@ from pathlib import Path
 from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
 
 
-def not_regular(path: str | Path) -> str | None:
-    """What an existing path that is not a regular file is ('a directory', 'a device', ...), else None."""
+MISSING = "missing"
+_UNUSABLE = {errno.ELOOP: "a symbolic link loop", errno.ENAMETOOLONG: "a name too long for the file system",
+             errno.EACCES: "behind a folder that cannot be read"}
+
+
+def path_kind(path: str | Path) -> str | None:
+    """None for an existing regular file, else what the path is: MISSING, 'a directory', 'a device',
+    'a symbolic link loop', 'a name too long for the file system', ... (never raises)."""
     try:
         mode = os.stat(path).st_mode
+    except ValueError:                       # a NUL byte, which no file name can hold
+        return "a name with a NUL character"
     except OSError as exc:
-        return "a symbolic link loop" if exc.errno == errno.ELOOP else None
+        return _UNUSABLE.get(exc.errno, MISSING)
     if stat.S_ISREG(mode):
         return None
     return ("a directory" if stat.S_ISDIR(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
             else "a pipe" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+
+
+def regular(path: str | Path) -> bool:
+    """Whether `path` is an existing regular file (False, never an exception, for any other name)."""
+    return path_kind(path) is None
+
+
+def not_regular(path: str | Path) -> str | None:
+    """What a path that is not a regular file is ('a directory', 'a device', ...), else None (also when missing)."""
+    kind = path_kind(path)
+    return None if kind == MISSING else kind
 
 
 def _umask() -> int:

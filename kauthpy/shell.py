@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 
 from pathlib import Path
 
@@ -170,7 +171,10 @@ class Kautham:
     def set_obstacle_pos(self, name: str, pose) -> None:
         """Place an obstacle at x y z ax ay az θ (axis-angle, as kauthamshell)."""
         self._need()
+        name = _obstacle(name)
         try:
+            if isinstance(pose, (str, bytes)):
+                raise TypeError
             values = [float(v) for v in pose]
         except (TypeError, ValueError):
             raise KauthpyError(f"an obstacle pose is 7 numbers x y z ax ay az angle, found {pose!r}") from None
@@ -182,16 +186,17 @@ class Kautham:
     def get_obstacle_pos(self, name: str) -> np.ndarray:
         """An obstacle's pose as x y z ax ay az θ."""
         self._need()
-        pose = self.world.obstacle_pose(name)
+        pose = self.world.obstacle_pose(_obstacle(name))
         return np.concatenate([pose[:3], axis_angle_from_quat(pose[3:])])
 
     def attach_obstacle(self, robot, link, obstacle: str) -> None:
         """Attach an obstacle to a robot link (indices or names), at the current configuration."""
         p = self._need()
-        ri = robot if isinstance(robot, int) else p.robot_index(robot)
+        obstacle = _obstacle(obstacle)
+        ri = _index(robot, "robot", p.robot_index)
         if ri < 0 or ri >= len(p.robots):
             raise KauthpyError(f"unknown robot {robot!r}")
-        li = link if isinstance(link, int) else p.robots[ri].model.link_index(link)
+        li = _index(link, "link", p.robots[ri].model.link_index)
         if li < 0 or li >= len(p.robots[ri].model.links):
             raise KauthpyError(f"robot '{p.robots[ri].name}' has no link {link!r}")
         self.world.attach(obstacle, ri, li)
@@ -199,4 +204,19 @@ class Kautham:
     def detach_obstacle(self, obstacle: str) -> None:
         """Detach a held obstacle; it stays where it is."""
         self._need()
-        self.world.detach(obstacle)
+        self.world.detach(_obstacle(obstacle))
+
+
+def _obstacle(name) -> str:
+    if not isinstance(name, str):
+        raise KauthpyError(f"an obstacle is named by a string, found {name!r}")
+    return name
+
+
+def _index(value, what: str, by_name) -> int:
+    """A robot or link given by index (any integer but a bool) or by name."""
+    if isinstance(value, str):
+        return by_name(value)
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        return int(value)
+    raise KauthpyError(f"a {what} is given by its index or its name, found {value!r}")

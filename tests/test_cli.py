@@ -243,3 +243,16 @@ def test_devices_are_named_as_devices_and_a_bom_is_read(tmp_path):
 def test_option_numbers_are_ascii_decimals_as_in_files(args, words):
     r = run("plan", EXAMPLE, *args)
     assert r.returncode == 2 and words in r.stderr, r.stderr
+
+
+def test_an_os_error_is_one_line_naming_the_file(monkeypatch, capsys):
+    import errno
+
+    from kauthpy.cli.commands import check
+
+    def full(args):
+        raise OSError(errno.ENOSPC, "No space left on device", "/results/out.xml")
+    monkeypatch.setattr(check, "run", full)
+    assert main(["check", "anything.xml"]) == 2
+    err = capsys.readouterr().err
+    assert err == "error: /results/out.xml: No space left on device\n"

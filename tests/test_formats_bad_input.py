@@ -5,6 +5,7 @@ A tiny valid scene (problem + URDF + .cntr, written into tmp_path) is mutated on
 
 from __future__ import annotations
 
+import os
 import random
 from pathlib import Path
 
@@ -446,6 +447,10 @@ URDF_CASES = [
      '<joint name="j2"', "joint", "'floating'"),
     ("limits-inverted", 'lower="-1" upper="1"', 'lower="1" upper="-1"', ModelError, 'lower="1"', "limit",
      "above the upper"),
+    ("joint-weight-zero", '<axis xyz="0 0 1"/>', '<axis xyz="0 0 1"/><weight value="0"/>', ModelError,
+     '<weight value="0"', "weight", "positive"),
+    ("joint-weight-negative", '<axis xyz="0 0 1"/>', '<axis xyz="0 0 1"/><weight value="-1"/>', ModelError,
+     '<weight value="-1"', "weight", "positive"),
     ("wrong-root", '<robot name="arm">', '<robot_ name="arm">', FormatError, None, None, ""),
 ]
 
@@ -530,3 +535,31 @@ def test_a_declared_utf16_on_8bit_bytes_says_so(tmp_path):
     files = scene(tmp_path, "problem", '<?xml version="1.0"?>', '<?xml version="1.0" encoding="UTF-16"?>')
     expect(lambda: load_problem(files["problem"]), FormatError, files["problem"], line=1,
            words="declares encoding 'UTF-16' but its bytes are 8-bit text")
+
+
+@pytest.mark.parametrize("what, make, words", [
+    ("robot", lambda d: (d / "arm.urdf").mkdir(), "robot file 'arm.urdf' expected, found a directory"),
+    ("robot", lambda d: (d / "arm.urdf").symlink_to("/dev/null"), "found a device"),
+    ("robot", lambda d: os.mkfifo(d / "arm.urdf"), "found a pipe"),
+    ("controls", lambda d: (d / "arm.cntr").mkdir(), "control file 'arm.cntr' expected, found a directory"),
+])
+def test_a_named_file_that_is_no_file_says_what_it_is(tmp_path, what, make, words):
+    files = scene(tmp_path)
+    victim = files["urdf"] if what == "robot" else files["cntr"]
+    victim.unlink()
+    make(tmp_path)
+    element = "Robot" if what == "robot" else "Controls"
+    marker = "<Robot" if what == "robot" else "<Controls"
+    expect(lambda: load_problem(files["problem"]), MissingFileError, files["problem"],
+           line=line_of(files["problem"], marker), element=element, words=words)
+
+
+@pytest.mark.parametrize("visual", [True, False])
+def test_a_mesh_name_too_long_is_named_with_its_reason(tmp_path, visual):
+    long = "m" * 300 + ".stl"
+    shape = f'<geometry><mesh filename="{long}"/></geometry>'
+    new = (f'<link name="l2"><visual>{shape}</visual></link>' if visual else
+           f'<link name="l2">{BOX}<collision>{shape}</collision></link>')
+    files = scene(tmp_path, "urdf", f'<link name="l2">{BOX}</link>', new)
+    e = expect(lambda: load_problem(files["problem"]), ModelError, files["urdf"], words="a name too long")
+    assert long in e.message

@@ -51,6 +51,15 @@ def test_queries_collisions_and_a_planned_path(k):
     assert k.control_names() == ["x", "y", "yaw"]
 
 
+def test_obstacles_attach_by_numpy_indices(k):
+    k.set_robots_config([0.2, 0.5, 0.25])                       # free: the walls do not touch the bar
+    k.attach_obstacle(np.int64(0), np.int64(0), "two_rooms")
+    with pytest.raises(KauthpyError, match="attached"):
+        k.set_obstacle_pos("two_rooms", [10, 10, 0, 0, 0, 1, 0])
+    k.detach_obstacle("two_rooms")
+    k.set_obstacle_pos("two_rooms", k.get_obstacle_pos("two_rooms"))
+
+
 def test_obstacles_move_and_come_back(k):
     home = k.get_obstacle_pos("two_rooms")
     k.set_obstacle_pos("two_rooms", [10, 10, 0, 0, 0, 1, 0])             # the walls out of the way
@@ -74,6 +83,12 @@ def test_obstacles_move_and_come_back(k):
     (lambda k: k.solve(time_limit="x"), "time_limit must be seconds"),
     (lambda k: k.set_robot_controls(None), "a control file path expected"),
     (lambda k: k.get_path(), "no solved path"),
+    (lambda k: k.set_obstacle_pos("two_rooms", "0000000"), "7 numbers"),     # 7 characters are no pose
+    (lambda k: k.get_obstacle_pos(["two_rooms"]), "named by a string"),
+    (lambda k: k.attach_obstacle(False, 0, "two_rooms"), "index or its name"),
+    (lambda k: k.attach_obstacle(0, 1.0, "two_rooms"), "index or its name"),
+    (lambda k: k.set_robot_controls("/"), "expected, found a directory"),
+    (lambda k: k.set_robot_controls("x" * 300 + ".cntr"), "a name too long"),
 ])
 def test_bad_calls_are_kauthpy_errors(k, call, words):
     with pytest.raises(KauthpyError) as info:
@@ -89,10 +104,14 @@ def test_calls_before_open_and_bad_paths(tmp_path):
             call()
     for path, models, words in ((None, (), "a problem file path expected"), (EXAMPLE, 5, "models must be folder"),
                                 (EXAMPLE, [None], "models must be folder"),
-                                (tmp_path / "none.xml", (), "not found")):
+                                (tmp_path / "none.xml", (), "not found"),
+                                (tmp_path / ("x" * 300 + ".xml"), (), "a name too long"),
+                                (str(tmp_path) + "/a\0.xml", (), "a NUL character")):
         with pytest.raises(KauthpyError, match=words):
             k.open_problem(path, models=models)
     here = os.getcwd()
+    k.open_problem(EXAMPLE, models=("/m\0", "/" + "m" * 300))          # folders no file can be in: unused
+    k.close_problem()
     k.open_problem(EXAMPLE, models=str(EXAMPLE.parent / "models"))     # one folder given as a string
     assert k.problem_opened and os.getcwd() == here
     k.close_problem()

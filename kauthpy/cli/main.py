@@ -61,6 +61,12 @@ def main(argv: list[str] | None = None) -> int:
         except OSError:
             pass
         return 141
+    except OSError as exc:             # the system refused a file (a name too long, no space left): named
+        if args.verbose:
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
         if args.verbose:
             raise

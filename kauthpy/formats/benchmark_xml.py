@@ -31,6 +31,7 @@ from pathlib import Path, PurePosixPath
 
 from ..errors import FormatError, MissingFileError
 from .xmlio import children, decimal, nonfinite_word, parse_xml_bytes, tag
+from ..fileio import regular
 
 SAMPLER_KEY = "Sampler 0(r) 1(h) 2(sdk) 3(g)"
 SAMPLER_LABELS = ("random", "halton", "sdk", "gaussian")
@@ -228,7 +229,7 @@ def _problem(el, base: Path, file: str) -> ProblemEntry:
     if not written:
         raise FormatError("missing attribute 'File'", file=file, line=line, element="Problem")
     path = Path(written) if Path(written).is_absolute() else base / written
-    if not path.is_file():
+    if not regular(path):
         raise MissingFileError(f"problem file '{written}' not found (looked for {path})", file=file,
                                line=line, element="Problem")
     alias = (el.get("PlannerAlias") or "").strip()
@@ -311,7 +312,7 @@ def parse_benchmark(path: str | Path) -> BenchmarkSpec:
     """Parse a Kautham benchmark file (one or more top-level <Benchmark> elements)."""
     p = Path(path)
     file = str(p)
-    if not p.is_file():
+    if not regular(p):
         raise MissingFileError("benchmark file not found", file=file)
     size = p.stat().st_size
     if size > _MAX_BYTES:

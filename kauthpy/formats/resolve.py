@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import MissingFileError
+from ..fileio import MISSING, path_kind, regular
 
 
 @dataclass(frozen=True)
@@ -18,34 +19,49 @@ class SearchPath:
     @classmethod
     def for_problem(cls, problem_file: str | Path, models: tuple[str | Path, ...] = ()) -> "SearchPath":
         """Console order: the --models directories, the problem's directory, problemdir/../../models/."""
-        pdir = Path(problem_file).resolve().parent
-        dirs = [Path(m).resolve() for m in models] + [pdir, (pdir / ".." / ".." / "models").resolve()]
+        pdir = _absolute(problem_file).parent
+        dirs = [_absolute(m) for m in models] + [pdir, _absolute(pdir / ".." / ".." / "models")]
         seen: list[Path] = []
         for d in dirs:
             if d not in seen:
                 seen.append(d)
         return cls(tuple(seen))
 
-    def find(self, name: str) -> Path | None:
-        """Return the first existing `dir/name` (plain concatenation as in Kautham), or None."""
+    def candidates(self, name: str) -> list[Path]:
+        """The paths tried for `name`, in order (plain concatenation as in Kautham)."""
         name = name.strip()
         if not name:
-            return None
-        if os.path.isabs(name):
-            p = Path(name)
-            return p if p.is_file() else None
-        for d in self.dirs:
-            p = d / name
-            if p.is_file():
-                return p.resolve()
+            return []
+        return [Path(name)] if os.path.isabs(name) else [d / name for d in self.dirs]
+
+    def find(self, name: str) -> Path | None:
+        """Return the first candidate that is a regular file, or None."""
+        absolute = os.path.isabs(name.strip())
+        for p in self.candidates(name):
+            if regular(p):
+                return p if absolute else p.resolve()
         return None
 
     def require(self, name: str, *, file: str, line: int | None, element: str,
                 what: str = "file") -> Path:
-        """Like find, but raise a MissingFileError naming the file and the directories tried."""
+        """Like find, but raise a MissingFileError naming the file and the directories tried (or
+        what was found instead of a file: a directory, a device, a name too long, ...)."""
         p = self.find(name)
         if p is None:
+            for c in self.candidates(name):
+                kind = path_kind(c)
+                if kind != MISSING:
+                    raise MissingFileError(f"{what} '{name}' expected, found {kind} ({c})", file=file,
+                                           line=line, element=element)
             tried = ", ".join(str(d) for d in self.dirs)
             raise MissingFileError(f"{what} '{name}' not found (searched: {tried})", file=file,
                                    line=line, element=element)
         return p
+
+
+def _absolute(path: str | Path) -> Path:
+    """The resolved path, or the absolute one when it cannot be resolved (a NUL, a loop, a name too long)."""
+    try:
+        return Path(path).resolve()
+    except (OSError, ValueError, RuntimeError):
+        return Path(os.path.abspath(path))

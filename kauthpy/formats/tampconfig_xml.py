@@ -48,7 +48,7 @@ from types import MappingProxyType
 from typing import Iterable, Mapping
 
 from ..errors import FormatError, KauthpyError
-from ..fileio import not_regular
+from ..fileio import not_regular, regular
 from .resolve import SearchPath
 from .xmlio import MAX_NUMBER, NUMBER, children, parse_xml, tag
 
@@ -759,12 +759,12 @@ def check_tampconfig(spec: TampConfigSpec) -> list[Issue]:
     issues = [Issue.warning(w) for w in spec.warnings]
     f = spec.files
     for ref in (f.pddl_domain, f.pddl_problem, f.kautham):
-        if ref.path is None or not ref.path.is_file():
+        if ref.path is None or not regular(ref.path):
             kind = not_regular(ref.path) if ref.path is not None else None
             found = f"{ref.path} is {kind}, not a file" if kind else f"file not found ({ref.path})"
             issues.append(Issue.error(f"<{ref.element} name={ref.text!r}>: {found}",
                                       file=file, line=ref.line, element=ref.element))
-    if f.graspit is not None and (f.graspit.path is None or not f.graspit.path.is_file()):
+    if f.graspit is not None and (f.graspit.path is None or not regular(f.graspit.path)):
         issues.append(Issue.warning(f"<graspit name={f.graspit.text!r}>: no such file (GraspIt! is not "
                                     "used by kauthpy)", file=file, line=f.graspit.line, element="graspit"))
     sizes: dict[str, int | KauthpyError] = {}

@@ -160,7 +160,7 @@ def _joint(el, file: str) -> JointSpec:
             raise ModelError(f"joint '{name}': soft lower limit {soft[0]:g} above the soft upper limit {soft[1]:g}",
                              file=file, line=sc.sourceline, element="safety_controller")
     w = child(el, "weight")
-    weight = _number(w, "value", 1.0, file) if w is not None else 1.0
+    weight = _number(w, "value", 1.0, file, positive=True) if w is not None else 1.0
     return JointSpec(name, jtype, p.get("link").strip(), c.get("link").strip(),
                      _vec(origin, "xyz", (0.0, 0.0, 0.0), file), _vec(origin, "rpy", (0.0, 0.0, 0.0), file),
                      axis, lower, upper, soft, weight, el.sourceline)

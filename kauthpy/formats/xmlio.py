@@ -9,7 +9,7 @@ from pathlib import Path
 from lxml import etree
 
 from ..errors import FormatError, MissingFileError
-from ..fileio import not_regular
+from ..fileio import MISSING, path_kind
 
 _MAX_BYTES = 64 * 1024 * 1024
 # Kautham's Tiago files declare version="1" (sic); pugixml accepts it, libxml2 does not.
@@ -57,11 +57,11 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
 def parse_xml(path: str | Path, what: str = "XML file") -> etree._Element:
     """Read and safely parse an XML file, raising clear errors for missing or malformed files."""
     p = Path(path)
-    kind = not_regular(p)
+    kind = path_kind(p)
+    if kind == MISSING:
+        raise MissingFileError(f"{what} not found", file=str(p))
     if kind is not None:
         raise MissingFileError(f"{what} expected, found {kind}", file=str(p))
-    if not p.is_file():
-        raise MissingFileError(f"{what} not found", file=str(p))
     size = p.stat().st_size
     if size > _MAX_BYTES:
         raise FormatError(f"{what} is {size} bytes, larger than the {_MAX_BYTES} allowed", file=str(p))

@@ -16,6 +16,7 @@ from .body import Body
 from .controls import ControlSet, default_controls, fixed_controls, from_spec
 from .robot import RobotModel, load_robot
 from .se3 import axis_angle_quat
+from ..fileio import MISSING, path_kind, regular
 
 
 @dataclass
@@ -90,8 +91,11 @@ class Problem:
     def set_robot_controls(self, path: str | Path) -> ControlSet:
         """Swap the robot control file at run time (found on the problem's search path as Kautham finds
         it, else as the path is written: relative to the working directory)."""
-        p = self.search.find(str(path)) or (Path(path) if Path(path).is_file() else None)
+        p = self.search.find(str(path)) or (Path(path) if regular(Path(path)) else None)
         if p is None:
+            kind = path_kind(path)
+            if kind not in (None, MISSING):
+                raise MissingFileError(f"robot control file expected, found {kind}", file=str(path))
             tried = ", ".join([*map(str, self.search.dirs), "the current directory"])
             raise MissingFileError(f"robot control file not found (searched: {tried})", file=str(path))
         parsed = parse_controls(p)

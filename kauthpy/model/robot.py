@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
-from ..fileio import not_regular
+from ..fileio import MISSING, path_kind, regular
 from ..formats.urdf import GeometrySpec, UrdfSpec, parse_urdf
 from .se3 import axis_rotation, rpy_to_matrix, transform
 
@@ -104,7 +104,7 @@ class RobotModel:
 
 
 def _geometry(g: GeometrySpec, urdf_dir: Path, scale: float, file: str, visual: bool,
-              missing: list[str]) -> Geometry | None:
+              missing: list[tuple[str, str]]) -> Geometry | None:
     origin = transform(np.array(g.xyz) * scale, rpy_to_matrix(*g.rpy))
     if g.kind == "mesh":
         fn = g.filename or ""
@@ -114,14 +114,14 @@ def _geometry(g: GeometrySpec, urdf_dir: Path, scale: float, file: str, visual: 
                 fn = fn.split("/", 1)[1] if "/" in fn else fn
         # Kautham concatenates the URDF directory and the filename, so "/meshes/x.dae" is relative.
         path = urdf_dir / fn.lstrip("/")
-        if not path.is_file() and Path(fn).is_absolute():
+        if not regular(path) and Path(fn).is_absolute():
             path = Path(fn)
-        if not path.is_file():
+        kind = path_kind(path)
+        if kind is not None:
+            found = f"not found (looked for {path})" if kind == MISSING else f"{path} is {kind}, not a mesh file"
             if visual:
-                missing.append(fn)
+                missing.append((fn, f"visual mesh '{g.filename}' (line {g.line}): {found}"))
                 return None
-            kind = not_regular(path)
-            found = f"{path} is {kind}, not a mesh file" if kind else f"not found (looked for {path})"
             raise ModelError(f"collision mesh '{g.filename}': {found}", file=file, line=g.line, element="mesh")
         return Geometry("mesh", (), path.resolve(), tuple(s * scale for s in g.mesh_scale), origin)
     return Geometry(g.kind, tuple(s * scale for s in g.size), None, (scale,) * 3, origin)
@@ -150,7 +150,7 @@ def build_robot(spec: UrdfSpec, scale: float = 1.0) -> RobotModel:
                          "of a joint", file=file, line=by_child[spec.links[0].name].line, element="joint")
     index = {n: i for i, n in enumerate(link_names)}
     links: list[Link] = []
-    missing: list[str] = []
+    missing: list[tuple[str, str]] = []          # (file name, why) of each visual mesh left out
     for i, ls in enumerate(spec.links):
         visual = tuple(g for g in (_geometry(v, urdf_dir, scale, file, True, missing)
                                    for v in ls.visuals) if g is not None)
@@ -161,7 +161,8 @@ def build_robot(spec: UrdfSpec, scale: float = 1.0) -> RobotModel:
         if not collision:
             collision = visual
             if not visual:
-                raise ModelError(f"link '{ls.name}' has no geometry that can be loaded", file=file,
+                why = f": {missing[-1][1]}" if missing else ""
+                raise ModelError(f"link '{ls.name}' has no geometry that can be loaded{why}", file=file,
                                  line=ls.line, element="link")
         if i == 0:
             links.append(Link(ls.name, 0, -1, None, "fixed", np.eye(4), np.array([1.0, 0, 0]), 0.0,
@@ -190,7 +191,7 @@ def build_robot(spec: UrdfSpec, scale: float = 1.0) -> RobotModel:
                           collision, visual))
     if missing:
         warnings.warn(ModelWarning(f"{file}: visual mesh(es) not found, drawn without them: "
-                                   + ", ".join(sorted(set(missing)))), stacklevel=2)
+                                   + ", ".join(sorted({fn for fn, _ in missing}))), stacklevel=2)
     return RobotModel(spec.name, Path(file).resolve(), scale, tuple(links))
 
 

@@ -26,6 +26,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..errors import KauthpyError, QueryError
+from ..fileio import regular
 from ..formats.controls_xml import parse_controls
 from ..formats.taskfile_xml import TaskFile, read_taskfile
 from ..model.controls import from_spec
@@ -176,7 +177,7 @@ def block_resolution(problem: Problem, flags: Flags, mode: str = "default"):
 
 def flags_of_file(problem: Problem, path: str | Path, prev: Flags | None = None) -> Flags:
     """The SE3 layout a control file gives the problem's robots."""
-    p = problem.search.find(str(path)) or (Path(path) if Path(path).is_file() else None)
+    p = problem.search.find(str(path)) or (Path(path) if regular(Path(path)) else None)
     if p is None:
         raise KauthpyError(f"control file {path} not found", file=str(problem.file))
     keep = list(prev) if prev is not None else list(problem.robot_controls.se3)
@@ -452,7 +453,7 @@ def replay_file(taskfile: str | Path, *, problem: str | Path | None = None, tamp
         cfg = parse_tampconfig(tampconfig)
         kpath = cfg.files.kautham.path
         if problem is None:
-            if kpath is None or not kpath.is_file():
+            if kpath is None or not regular(kpath):
                 raise KauthpyError(f"the tampconfig's Kautham problem {cfg.files.kautham.text!r} is not found "
                                    f"({kpath})", file=str(tampconfig), line=cfg.files.kautham.line,
                                    element="kautham")

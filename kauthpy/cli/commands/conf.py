@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
-from ...fileio import not_regular
+from ...fileio import not_regular, regular
 from ..options import add_json, add_models, not_an_input, output_file, parse_vector
 
 
@@ -31,7 +31,7 @@ def _vectors(args) -> list[tuple[str, list[float]]]:
     kind = not_regular(path)
     if kind is not None:
         raise KauthpyError(f"{path}: a controls file (one vector a line) expected, found {kind}")
-    if not path.is_file():
+    if not regular(path):
         raise KauthpyError(f"{path}: controls file not found")
     try:
         text = path.read_text(encoding="utf-8-sig")

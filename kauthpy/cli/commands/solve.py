@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
+from ...fileio import regular
 from ..options import (add_json, add_models, add_seed, check_seconds, integer,
                        not_an_input, number, output_file, parse_params)
 
@@ -60,7 +61,7 @@ def _inputs(args) -> list[Path]:
     files = [Path(args.tampconfig), *(r.path for r in (f.pddl_domain, f.pddl_problem, f.kautham) if r.path)]
     names = [e.cont for e in cfg.entries if e.cont] + [r.control_file for r in cfg.robots]
     files.extend(p for p in map(cfg.resolve_control, names) if p is not None)
-    if f.kautham.path is not None and f.kautham.path.is_file():
+    if f.kautham.path is not None and regular(f.kautham.path):
         spec = parse_problem(f.kautham.path)
         search = SearchPath.for_problem(f.kautham.path, tuple(args.models))
         written = [e.file for e in (*spec.robots, *spec.obstacles)] + [
