@@ -122,6 +122,7 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
     """Check a tampconfig and every file it names (see the module docstring)."""
     from .formats.tampconfig_xml import check_tampconfig, parse_tampconfig
     from .tamp.actions import action_search_path, check_actions, load_actions
+    from .tamp.references import domain_errors
     from .task import pddl
 
     report = CheckReport(str(path))
@@ -136,6 +137,7 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
     if f.pddl_domain.path is not None and regular(f.pddl_domain.path):
         try:
             domain = pddl.load_domain(f.pddl_domain.path)
+            report.errors.extend(domain_errors(domain, f.pddl_domain.path))
             report.summary.append(f"PDDL domain {f.pddl_domain.path.name}: {len(domain.actions)} actions "
                                   f"({', '.join(a.name for a in domain.actions)})")
         except KauthpyError as e:

@@ -276,3 +276,26 @@ def test_solve_refuses_what_check_refuses_in_the_problem_references(scene, capsy
     assert code == 2 and "<Rob>7</Rob>: block.xml has 1 robot(s), numbered from 0" in err
     assert main(["check", str(cfg)]) == 2
     assert "<Rob>7</Rob>" in capsys.readouterr().err
+
+
+def test_a_durative_action_is_refused_by_check_and_by_solve_before_planning(scene, capsys):
+    """A temporal domain (Kairos would plan it) cannot be refined step by step: both commands name the
+    domain file and the action's line, and nothing is written."""
+    domain = scene / "block_domain.pddl"
+    edit(domain, "(:requirements :strips :typing)", "(:requirements :strips :typing :durative-actions)")
+    edit(domain, """  (:action move
+    :parameters (?r - robot ?from - location ?to - location)
+    :precondition (and (at ?r ?from) (connected ?from ?to) (retracted ?r))
+    :effect (and (at ?r ?to) (not (at ?r ?from))))""", """  (:durative-action move
+    :parameters (?r - robot ?from - location ?to - location)
+    :duration (= ?duration 5)
+    :condition (and (at start (at ?r ?from)) (over all (connected ?from ?to)) (at start (retracted ?r)))
+    :effect (and (at end (at ?r ?to)) (at start (not (at ?r ?from)))))""")
+    line = domain.read_text().splitlines().index("  (:durative-action move") + 1
+    want = f"block_domain.pddl:{line}: durative action 'move': the TAMP pipeline refines plans step by step"
+    code, out = solve(scene, "--planner", "kairos")
+    err = capsys.readouterr().err
+    assert code == 2 and want in err and len(err.strip().splitlines()) == 1, err
+    assert nothing_written(out)
+    assert main(["check", str(scene / CFG_NAME)]) == 2
+    assert want in capsys.readouterr().err

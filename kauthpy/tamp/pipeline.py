@@ -38,7 +38,7 @@ from .actions import (ActionRegistry, PluginStuck, action_search_path, check_act
 from .motion_service import (KauthpyMotionService, axis_angle_pose, conf_width, flags_of, layouts_for_width,
                              link_frame, physical_key, pose_to_matrix_from, quat_pose, stage)
 from .protocol import ActionContext, ActionResult, ActionStatus, GroundAction, Segment, WorldState
-from .references import reference_errors
+from .references import domain_errors, reference_errors
 from .replay import JUMP_TOLERANCE, ReplayReport, replay_task
 
 log = logging.getLogger("kauthpy.tamp")
@@ -195,6 +195,7 @@ def load_setup(tampconfig: str | Path, actions_dirs: Sequence[str | Path] = (), 
     cfg = parse_tampconfig(tampconfig)
     _raise_first(check_tampconfig(cfg), "tampconfig")
     domain, problem = pddl.load(cfg.files.pddl_domain.path, cfg.files.pddl_problem.path)
+    _raise_first([Issue.from_error(e) for e in domain_errors(domain, cfg.files.pddl_domain.path)], "PDDL domain")
     arities = {a.name: len(a.parameters) for a in domain.actions}
     registry = load_actions(action_search_path(tampconfig, actions_dirs), arities=arities)
     _raise_first(check_actions(registry, cfg, arities), "plugins")

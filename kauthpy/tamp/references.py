@@ -1,4 +1,5 @@
-"""What a tampconfig names in its Kautham problem: robots, links and obstacles that must exist there."""
+"""What a tampconfig names in its Kautham problem (robots, links and obstacles that must exist there),
+and what its PDDL domain must be for a plan to be refined step by step."""
 
 from __future__ import annotations
 
@@ -32,3 +33,14 @@ def reference_errors(cfg: TampConfigSpec, problem) -> list[KauthpyError]:
                                     f"obstacle called {o.kthname!r} (obstacles: {shown})", file=str(cfg.file),
                                     line=o.line, element="Object"))
     return out
+
+
+def domain_errors(domain, file) -> list[KauthpyError]:
+    """Every durative action of the domain: the pipeline refines a plan one step after another, so a
+    temporal plan (overlapping actions, durations) has no sequence of motions to become."""
+    from ..task.pddl_ast import DurativeAction
+
+    return [KauthpyError(f"durative action '{a.name}': the TAMP pipeline refines plans step by step and "
+                         "cannot run durative actions; write it as an (:action ...) with its conditions "
+                         "and effects", file=str(file), line=a.line)
+            for a in domain.actions if isinstance(a, DurativeAction)]
