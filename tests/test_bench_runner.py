@@ -159,6 +159,38 @@ def test_memory_limit_kills_the_run(tmp_path):
     assert any("maxMem 200 MB" in n for n in out.notes)
 
 
+def test_a_run_that_outgrows_the_limit_too_fast_to_be_watched_is_a_crash_too(tmp_path):
+    """A run that passes maxMem and returns before the watcher (every 50 ms) kills it is stored as a
+    Crash all the same: its own peak says it passed the limit."""
+    from multiprocessing.connection import Connection
+
+    from kauthpy.bench.plan import jobs_of
+    from kauthpy.bench.zygote import _run_in_child
+
+    plan = plan_benchmark(bench_file(tmp_path, runs=2, ranges="0.1", max_mem=200))
+    job = jobs_of(plan, 5)[0]
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:                                        # a run process, as the zygote forks one
+        try:
+            os.close(r)
+            _run_in_child(FakeRuns(alloc_mb=300), {}, job, Connection(w, readable=False), None)
+        finally:
+            os._exit(0)
+    os.close(w)
+    _, key, values, err, note = Connection(r, writable=False).recv()
+    os.waitpid(pid, 0)
+    assert err is None and (values["status"], values["solved"]) == (7, 0) and values["memory"] > 200
+    assert note.startswith("grew by") and "maxMem 200 MB" in note
+    out = run_benchmark(plan, tmp_path / "o", seed=5, runner=FakeRuns(alloc_mb=300))
+    runs = runs_of(out.database, ("run_index", "status", "solved", "memory")).values()
+    assert [r[1:3] for r in runs] == [(7, 0), (7, 0)] and all(r[3] > 200 for r in runs)
+    assert sum("maxMem 200 MB" in n for n in out.notes) == 2   # caught by the watcher or by the run itself
+    fine = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=2, ranges="0.1", max_mem=400)),
+                         tmp_path / "p", seed=5, runner=FakeRuns(alloc_mb=300))
+    assert all(r[1] != 7 for r in runs_of(fine.database, ("run_index", "status")).values())
+
+
 def test_an_exception_in_a_run_stops_cleanly_and_keeps_finished_runs(tmp_path):
     plan = plan_benchmark(bench_file(tmp_path, runs=2))
     with pytest.raises(KauthpyError, match="internal error in a benchmark run: ValueError: fake failure"):

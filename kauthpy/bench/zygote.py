@@ -142,11 +142,15 @@ def _run_in_child(runner, ctx, job: Job, results: Connection, console: str | Non
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, never a traceback
         values, err = None, error_payload(exc)
     call = time.perf_counter() - t0
+    note = None
     if values is not None:
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-        values.update({"call_time": call, "memory": max(0.0, peak - rss0) if rss0 == rss0 else None,
-                       "run_index": job.run, "seed": job.seed})
-    results.send(("done", job.key, values, err))
+        memory = max(0.0, peak - rss0) if rss0 == rss0 else None
+        values.update({"call_time": call, "memory": memory, "run_index": job.run, "seed": job.seed})
+        if memory is not None and memory > job.max_mem:   # grew past the limit between two looks of the watcher
+            values = crash_values(job, call, memory)
+            note = f"grew by {memory:.1f} MB (maxMem {job.max_mem:g} MB)"
+    results.send(("done", job.key, values, err, note))
 
 
 def crash_values(job: Job, elapsed: float, memory: float | None) -> dict:
