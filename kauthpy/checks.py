@@ -148,6 +148,8 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
             report.summary.append(f"PDDL problem {f.pddl_problem.path.name}: {len(problem.objects)} objects")
         except KauthpyError as e:
             report.errors.append(e)
+        else:
+            report.warnings.extend(_default_planner_refuses(domain, problem))
     arities = None if domain is None else {a.name: len(a.parameters) for a in domain.actions}
     try:
         registry = load_actions(action_search_path(path, actions_dirs), arities=arities)
@@ -173,6 +175,18 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
             report.errors.extend(sub.errors)
             _references(cfg, f.kautham.path, models, report)
     return report
+
+
+def _default_planner_refuses(domain, problem) -> list[str]:
+    """What the default task planner (Fast Downward) would refuse in the task, as a warning."""
+    from .task import registry
+
+    try:
+        planner = registry.get(registry.DEFAULT)
+    except KauthpyError:                 # not installed here: solve says so when it is asked for
+        return []
+    refused = planner.refuses(domain, problem)
+    return [] if refused is None else [f"{refused} (solve's default planner)"]
 
 
 def _references(cfg, kautham: Path, models: tuple, report: CheckReport) -> None:

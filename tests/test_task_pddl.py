@@ -217,6 +217,8 @@ def test_semantic_errors_name_file_and_line(tmp_path, text, line, words):
     ("(define (problem p) (:domain bartender) (:objects x - location)\n (:init))", "no (:goal"),
     ("(define (problem p) (:domain bartender) (:objects x - location x - location)\n (:init) (:goal (at x)))",
      "'x' is declared twice"),
+    ("(define (problem p) (:domain bartender) (:objects preparation-table - location)\n (:init) (:goal (and)))",
+     "is declared twice: it is a constant of the domain already"),
     ("(define (problem p) (:domain bartender) (:requirements :quantum)\n (:init) (:goal (and)))",
      "unknown requirement :quantum"),
 ])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -203,3 +204,48 @@ def test_task_result_invariants():
         TaskResult(TaskStatus.TIMEOUT, Plan(), "x", 0.0)
     ok = TaskResult(TaskStatus.SOLVED_OPTIMALLY, Plan.sequential([GroundAction("a")]), "x", 0.1)
     assert ok.to_dict()["plan"] == ["(a)"] and ok.raise_for_status() is ok.plan
+
+
+@needs_fd
+@pytest.mark.parametrize("old, new, words", [
+    (":negative-preconditions)", ":negative-preconditions :fluents)",
+     "does not accept the requirement :fluents"),
+    (":negative-preconditions)", ":negative-preconditions :durative-actions :preferences)",
+     "does not accept the requirement :durative-actions"),
+])
+def test_fast_downward_names_a_requirement_it_refuses_before_it_runs(tmp_path, old, new, words):
+    """Declared but unused, still fatal to FD's translator: refused with the domain file named, while
+    kauthpy's own search plans the same task."""
+    dfile = tmp_path / "domain.pddl"
+    text = corpus(PROBE / "classical_domain.pddl").read_text()
+    assert old in text
+    dfile.write_text(text.replace(old, new))
+    pfile = corpus(PROBE / "classical_problem.pddl")
+    result = registry.get("fast-downward").solve(dfile, pfile, 60)
+    assert result.status is TaskStatus.UNSUPPORTED and words in result.message
+    assert result.error.file == str(dfile) and "kauthpy-gbfs" in result.message
+    assert registry.get("kauthpy-gbfs").solve(dfile, pfile, 60).solved
+
+
+@needs_fd
+def test_fast_downward_refuses_a_metric_other_than_total_cost_and_plans_an_empty_goal(tmp_path):
+    pfile = tmp_path / "problem.pddl"
+    text = corpus(PROBE / "classical_problem.pddl").read_text().rstrip()
+    assert text.endswith(")")
+    pfile.write_text(text[:-1] + "\n  (:metric minimize (total-time)))\n")
+    dfile = corpus(PROBE / "classical_domain.pddl")
+    result = registry.get("fast-downward").solve(dfile, pfile, 60)
+    assert result.status is TaskStatus.UNSUPPORTED and "(:metric minimize (total-cost))" in result.message
+    assert result.error.file == str(pfile) and result.error.line == len(text.splitlines()) + 1
+    empty = tmp_path / "empty.pddl"
+    empty.write_text(re.sub(r"\(:goal .*?\)\)\s*\)\s*$", "(:goal (and)))", text + "\n", flags=re.S))
+    for name in ("fast-downward", "kauthpy-gbfs"):
+        result = registry.get(name).solve(dfile, empty, 60)
+        assert result.solved and len(result.plan) == 0, result.message
+
+
+def test_a_component_killed_at_its_cpu_limit_is_a_timeout_not_a_crash():
+    from kauthpy.task.fast_downward import XCPU_EXIT, FastDownward
+
+    assert XCPU_EXIT == 232                     # what the driver returns when translate gets SIGXCPU
+    assert FastDownward().status(XCPU_EXIT, None, "translate exit code: -24") is TaskStatus.TIMEOUT

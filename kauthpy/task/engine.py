@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import ClassVar, Mapping, Sequence
 
 from ..errors import FormatError, KauthpyError
-from . import pddl, runner
+from . import pddl, pddl_ast, runner
 from .errors import (PlannerCrashError, PlannerMemoryError, PlannerTimeoutError,
                      UnsolvableTaskError, UnsupportedFeaturesError)
 from .plan import Plan, parse_plan
@@ -141,6 +141,9 @@ class TaskPlanner(ABC):
         """Plan: parse and check the task, check the features, then run the backend."""
         start = time.monotonic()
         d, p, dtext, ptext = load_task(domain, problem)
+        if isinstance(p.goal, pddl_ast.And) and not p.goal.args:      # (:goal (and)): nothing to do
+            return TaskResult(TaskStatus.SOLVED_OPTIMALLY, Plan(), self.name, time.monotonic() - start,
+                              message="the goal is empty: the empty plan")
         used = pddl.features(d, p)
         if not self.supports(used):
             from .registry import planner_features
@@ -150,8 +153,15 @@ class TaskPlanner(ABC):
                    f"{table}")
             return failed(TaskStatus.UNSUPPORTED, self.name, msg, start,
                           error=UnsupportedFeaturesError(msg, planner=self.name, file=p.file))
+        refused = self.refuses(d, p)              # declared, not used, and still fatal to its parser
+        if refused is not None:
+            return failed(TaskStatus.UNSUPPORTED, self.name, refused.message, start, error=refused)
         return self._solve(d, p, dtext or pddl.write_domain(d), ptext or pddl.write_problem(p),
                            time_limit, start)
+
+    def refuses(self, domain: pddl.Domain, problem: pddl.Problem) -> UnsupportedFeaturesError | None:
+        """What in the task's text (not its features) this planner's parser rejects, or None."""
+        return None
 
     @abstractmethod
     def _solve(self, domain: pddl.Domain, problem: pddl.Problem, domain_text: str,

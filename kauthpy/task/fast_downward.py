@@ -11,18 +11,27 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import signal
 import sys
 from pathlib import Path
 from typing import ClassVar
 
 from . import pddl
 from .engine import ExternalPlanner, TaskStatus
-from .errors import PlannerNotFoundError
+from .errors import PlannerNotFoundError, UnsupportedFeaturesError
+from .pddl_ast import FHead
 
 S = TaskStatus
 FD_FEATURES = frozenset({"strips", "typing", "negative-preconditions", "disjunctive-preconditions",
                          "equality", "existential-preconditions", "universal-preconditions",
                          "conditional-effects", "action-costs", "derived-predicates"})
+
+# the :requirements its translator accepts (translate/pddl_parser); it stops on any other, used or not
+FD_REQUIREMENTS = frozenset((":strips", ":adl", ":typing", ":negation", ":equality", ":negative-preconditions",
+                             ":disjunctive-preconditions", ":existential-preconditions",
+                             ":universal-preconditions", ":quantified-preconditions", ":conditional-effects",
+                             ":derived-predicates", ":action-costs"))
+XCPU_EXIT = 256 - signal.SIGXCPU     # the driver's code when a component hit its CPU-time limit
 
 # https://www.fast-downward.org/latest/documentation/exit-codes/ (driver/returncodes.py)
 FD_EXIT_CODES = {0: S.SOLVED_SATISFICING, 1: S.SOLVED_SATISFICING, 2: S.SOLVED_SATISFICING,
@@ -31,7 +40,7 @@ FD_EXIT_CODES = {0: S.SOLVED_SATISFICING, 1: S.SOLVED_SATISFICING, 2: S.SOLVED_S
                  20: S.MEMOUT, 21: S.TIMEOUT, 22: S.MEMOUT, 23: S.TIMEOUT, 24: S.MEMOUT,
                  30: S.INTERNAL_ERROR, 31: S.INTERNAL_ERROR, 32: S.INTERNAL_ERROR,
                  33: S.INTERNAL_ERROR, 34: S.UNSUPPORTED, 35: S.INTERNAL_ERROR,
-                 36: S.INTERNAL_ERROR, 37: S.UNSUPPORTED}
+                 36: S.INTERNAL_ERROR, 37: S.UNSUPPORTED, XCPU_EXIT: S.TIMEOUT}
 FD_EXIT_MEANINGS = {
     0: "plan found", 1: "plan found, then out of memory", 2: "plan found, then out of time",
     3: "plan found, then out of memory and time", 10: "the translator proved it unsolvable",
@@ -42,7 +51,8 @@ FD_EXIT_MEANINGS = {
     31: "translator input error (a PDDL feature it does not support?)",
     32: "search critical error", 33: "search input error",
     34: "the search configuration does not support the task", 35: "driver critical error",
-    36: "driver input error", 37: "driver: unsupported"}
+    36: "driver input error", 37: "driver: unsupported",
+    XCPU_EXIT: "a component reached its CPU-time limit (SIGXCPU)"}
 
 
 def find_driver() -> Path | None:
@@ -101,6 +111,23 @@ class FastDownward(ExternalPlanner):
             argv += ["--search", self.search]
         return argv
 
+    def refuses(self, domain, problem):
+        for task in (domain, problem):
+            extra = [r for r in task.requirements if r not in FD_REQUIREMENTS]
+            if extra:
+                used = ", ".join(sorted(pddl.features(domain, problem))) or "strips"
+                return UnsupportedFeaturesError(
+                    f"task planner {self.name} does not accept the requirement {extra[0]} declared in "
+                    f"(:requirements ...) (the task uses: {used}); remove it, or choose another planner "
+                    f"(--planner kauthpy-gbfs, kairos)", planner=self.name, file=task.file)
+        metric = problem.metric
+        if metric is not None and not (metric.direction == "minimize" and _total_cost(metric.expr)):
+            return UnsupportedFeaturesError(
+                f"task planner {self.name} accepts only (:metric minimize (total-cost)); remove this "
+                f"metric or choose another planner (--planner kauthpy-gbfs, kairos)",
+                planner=self.name, file=problem.file, line=metric.line or None)
+        return None
+
     def status(self, retval: int, plan, log: str) -> TaskStatus:
         status = super().status(retval, plan, log)
         if status is S.SOLVED_SATISFICING and self.optimal and retval == 0:
@@ -124,3 +151,7 @@ class FastDownwardOptimal(FastDownward):
             cond = "conditional-effects" in pddl.features(domain, problem)
             self.search = "astar(hmax())" if cond else "astar(lmcut())"
         return super()._solve(domain, problem, domain_text, problem_text, time_limit, start)
+
+
+def _total_cost(expr) -> bool:
+    return isinstance(expr, FHead) and expr.function == "total-cost" and not expr.args

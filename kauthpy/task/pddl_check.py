@@ -293,8 +293,11 @@ def check_problem(problem: Problem, domain: Domain) -> Problem:
     mine: set[str] = set()
     for o in problem.objects:
         types.check(o.type, o.line, f"object {spelled(o.name)}")
-        if o.name in mine or (o.name in objects and objects[o.name] != o.types):
+        if o.name in mine:
             raise FormatError(f"object {spelled(o.name)!r} is declared twice", file=file, line=o.line)
+        if o.name in objects:               # Fast Downward refuses this even with the same type
+            raise FormatError(f"object {spelled(o.name)!r} is declared twice: it is a constant of the "
+                              f"domain already (remove it from :objects)", file=file, line=o.line)
         objects[o.name] = o.types
         mine.add(o.name)
     functions = {f.name: f for f in domain.functions}
