@@ -256,3 +256,19 @@ def test_an_os_error_is_one_line_naming_the_file(monkeypatch, capsys):
     assert main(["check", "anything.xml"]) == 2
     err = capsys.readouterr().err
     assert err == "error: /results/out.xml: No space left on device\n"
+
+
+def test_an_output_named_like_a_folder_or_a_dangling_link_is_refused_before_planning(tmp_path, capsys):
+    assert main(["plan", str(EXAMPLE), "-o", str(tmp_path / "newdir") + "/", "--seed", "1"]) == 2
+    assert "found a folder name (ending in '/')" in capsys.readouterr().err
+    assert not (tmp_path / "newdir").exists()
+    link = tmp_path / "out.xml"
+    link.symlink_to(tmp_path / "missing" / "x.xml")
+    assert main(["plan", str(EXAMPLE), "-o", str(link), "--seed", "1"]) == 2
+    assert "a symbolic link to" in capsys.readouterr().err
+    assert main(["plan", str(EXAMPLE), "-o", str(link), "--seed", "1", "--force"]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    link.unlink()
+    link.symlink_to(tmp_path / "target.xml")
+    assert main(["plan", str(EXAMPLE), "-o", str(link), "--seed", "1", "--force"]) == 0
+    assert link.is_symlink() and read_taskfile(tmp_path / "target.xml").segments

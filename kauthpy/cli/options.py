@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import re
 from pathlib import Path
 
@@ -89,6 +90,17 @@ def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
                 raise KauthpyError(f"{out} is the command's own input {given}; write the output elsewhere")
         if out.is_dir():
             raise KauthpyError(f"{out}: an output file expected, found a directory")
+        if path.endswith(("/", os.sep)):
+            raise KauthpyError(f"{path}: an output file expected, found a folder name (ending in '/')")
+        if out.is_symlink() and not out.exists():      # dangling: writing it means creating its target
+            target = Path(os.path.realpath(out))
+            if not force:
+                raise KauthpyError(f"{out} exists as a symbolic link to {os.readlink(out)}, which does not "
+                                   "exist; pass --force to write the file it names")
+            out_dir = target.parent
+            if not out_dir.is_dir():
+                raise KauthpyError(f"cannot write {out}: it is a symbolic link to {target}, whose directory "
+                                   f"'{out_dir}' does not exist")
         if out.exists() and not force:
             raise KauthpyError(f"{out} exists; pass --force to overwrite it")
         if out.exists() and not out.is_file():
