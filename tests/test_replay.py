@@ -54,8 +54,9 @@ def test_a_conf_moved_into_an_obstacle_is_rejected(written, tmp_path, capsys):
     segs[0] = Segment("Transit", tuple(map(tuple, rows)))
     bad = rewrite(written, tmp_path / "bad.xml", segs)
     assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 1
-    err = capsys.readouterr().err
-    assert "block 1, edge" in err and "collision: picker/base touches table/cabinet (robot-obstacle)" in err
+    out, err = capsys.readouterr()
+    assert "block 1, edge" in out and "collision: picker/base touches table/cabinet (robot-obstacle)" in out
+    assert err.count("\n") == 1 and "the path is not valid" in err and "listed above" in err    # one line
     report = replay_file(bad, tampconfig=CFG)
     assert not report.ok and report.blocks[0].errors > 0 and all(b.errors == 0 for b in report.blocks[1:])
     assert all(e.block == 0 and k - 1 <= e.index <= k for e in report.errors if e.index is not None)
@@ -77,8 +78,7 @@ def test_a_transfer_whose_held_object_hits_the_table_is_rejected(written, tmp_pa
     segs[7] = lowered(segs[7], 0)
     bad = rewrite(written, tmp_path / "sunk.xml", segs)
     assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 1
-    err = capsys.readouterr().err
-    assert "block2/block touches table/cabinet (attached)" in err
+    assert "block2/block touches table/cabinet (attached)" in capsys.readouterr().out
     report = replay_file(bad, tampconfig=CFG)
     assert [b.errors > 0 for b in report.blocks] == [False] * 6 + [True, True]
     # the same motions as Transits (nothing held) are fine: it is the held object that collides
@@ -142,8 +142,9 @@ def test_a_task_file_that_does_not_fit_its_problem_is_bad_input(written, tmp_pat
            "quaternion": [Segment("Transit", (confs[0], confs[1][:3] + (0.0,) * 4 + confs[1][7:], confs[2]))]}[name]
     bad = rewrite(written, tmp_path / f"{name}.xml", seg)
     assert main(["validate", str(bad), "--tampconfig", str(CFG)]) == 2
-    err = capsys.readouterr().err
-    assert message in err and err.count("\n") >= 1
+    out, err = capsys.readouterr()
+    assert message in err and err.count("\n") == 1 and not out               # one line, no replay
+    assert f"{bad}:" in err and "block" in err
     assert all(e.mismatch for e in replay_file(bad, tampconfig=CFG).mismatched)
 
 

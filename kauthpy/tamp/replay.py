@@ -51,6 +51,7 @@ class ReplayIssue:
     t: float = 0.0
     message: str = ""
     mismatch: bool = False      # the task file does not fit the problem (bad input, not a bad path)
+    line: int | None = None     # the task file's line of the block or <Object> it is about
 
     def where(self) -> str:
         """'block 3 (Transfer), edge 4-5 at t=0.25' and the like."""
@@ -214,14 +215,14 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
 
     names = {b.name for b in problem.obstacles}
     poses: dict[str, np.ndarray] = {}
-    for src, items in (("tampconfig", initial_poses.items()),
-                       ("task file", ((o.name, o.pose) for o in task.initial_state))):
-        for name, pose in items:
+    for src, items in (("tampconfig", ((name, pose, None) for name, pose in initial_poses.items())),
+                       ("task file", ((o.name, o.pose, o.line) for o in task.initial_state))):
+        for name, pose, line in items:
             if name not in names:
-                report.issues.append(ReplayIssue("error", "pose", None, mismatch=True, message=(
+                report.issues.append(ReplayIssue("error", "pose", None, mismatch=True, line=line, message=(
                     f"the {src} places obstacle '{name}', which the problem does not have (known: "
                     f"{', '.join(sorted(names))})")))
-                continue
+                return                          # the file does not fit the problem: nothing to replay
             q = quat_pose(pose)
             if src == "task file" and name in poses and not np.allclose(poses[name], q, atol=1e-6):
                 report.issues.append(ReplayIssue("warning", "pose", None, message=(
@@ -258,11 +259,11 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
             options = layouts_for_width(problem, width, prefer)
             if not options:
                 widths = sorted({conf_width(problem, f) for f in layouts_for_width_all(problem)} - {0})
-                report.issues.append(ReplayIssue("error", "shape", b, mismatch=True, message=(
+                report.issues.append(ReplayIssue("error", "shape", b, mismatch=True, line=seg.line, message=(
                     f"its Confs have {width} numbers; a Conf of this problem has "
                     f"{' or '.join(map(str, widths))} (with or without the robots' bases)")))
                 rep.errors += 1
-                continue
+                return
             flags = options[0]
         rep.flags = flags
         prev_flags = flags
@@ -273,10 +274,10 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         broken = _broken_quaternion(layout, rows)
         if broken is not None:
             k, norm = broken
-            report.issues.append(ReplayIssue("error", "shape", b, k, mismatch=True, message=(
+            report.issues.append(ReplayIssue("error", "shape", b, k, mismatch=True, line=seg.line, message=(
                 f"a base quaternion has norm {norm:.6g}, not 1 (Conf rows hold unit quaternions qx qy qz qw)")))
             rep.errors += 1
-            continue
+            return
         if nudged:
             report.issues.append(ReplayIssue("warning", "bounds", b, message=(
                 f"{nudged} value(s) lie outside their bounds by at most {BOUNDS_TOLERANCE:g}, or are base "
@@ -307,16 +308,17 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         if seg.kind != "Transit":
             for obj in seg.objects:
                 if obj not in poses:
-                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, message=(
+                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, line=seg.line, message=(
                         f"<{seg.kind}> carries '{obj}', which the problem has no obstacle for")))
                     rep.errors += 1
-                    continue
+                    return
                 try:
                     frame = link_frame(problem, flags, rows[0], seg.robot, seg.link)
                 except QueryError as exc:
-                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, message=exc.message))
+                    report.issues.append(ReplayIssue("error", "attach", b, 0, mismatch=True, line=seg.line,
+                                                     message=exc.message))
                     rep.errors += 1
-                    continue
+                    return
                 carried[obj] = (seg.robot, seg.link, np.linalg.inv(frame) @ _matrix(poses[obj]))
         free = {o: p for o, p in poses.items() if o not in carried}
         try:

@@ -38,6 +38,10 @@ def run(args) -> int:
 
     report = replay_file(args.taskfile, problem=args.problem, tampconfig=args.tampconfig,
                          models=tuple(args.models), resolution=args.resolution)
+    if report.mismatched and not args.json:     # bad input: one line, the file and the block's line
+        first = report.mismatched[0]
+        raise KauthpyError(str(first) if first.block is not None or first.line is None else first.message,
+                           file=str(args.taskfile), line=first.line)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:
@@ -48,12 +52,13 @@ def run(args) -> int:
         for w in report.warnings:
             print(f"warning: {w}")
         for e in report.errors:
-            print(f"error: {e}", file=sys.stderr)
+            print(f"  {e}")
         print(report.summary())
     sys.stdout.flush()
+    if report.mismatched:
+        raise KauthpyError(f"{args.taskfile}: {report.mismatched[0]}")
     if not report.ok:
-        errors = report.mismatched or report.errors
-        more = f" (and {len(report.errors) - 1} more)" if len(report.errors) > 1 else ""
-        error = KauthpyError if report.mismatched else InvalidTaskError
-        raise error(f"{args.taskfile}: {errors[0]}{more}")
+        n = len(report.errors)
+        raise InvalidTaskError(f"{args.taskfile}: the path is not valid ({n} error(s)"
+                               + (", listed above)" if not args.json else ")"))
     return 0
