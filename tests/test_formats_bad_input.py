@@ -287,6 +287,14 @@ def _with_doctype(tmp_path: Path, doctype: str, old: str, new: str) -> Path:
     return files["problem"]
 
 
+@pytest.mark.parametrize("decl", ['<!ATTLIST Robot scale CDATA "1000">',
+                                  '<!ELEMENT Robot ANY> <!ATTLIST Robot scale CDATA #FIXED "1000">'])
+def test_attribute_defaults_of_an_internal_dtd_are_refused_not_applied(tmp_path, decl):
+    """libxml2 would hand a declared default (scale 1000) to a <Robot> that writes none."""
+    p = _with_doctype(tmp_path, f'<?xml version="1.0"?>\n<!DOCTYPE Problem [ {decl} ]>\n', "<Problem", "<Problem")
+    expect(lambda: load_problem(p), FormatError, p, line=1, words="<!ATTLIST>")
+
+
 def test_entity_bomb_is_refused(tmp_path):
     p = _with_doctype(tmp_path, BOMB, "<Name>omplRRTConnect</Name>", "<Name>&f;</Name>")
     expect(lambda: load_problem(p), FormatError, p, line=1, words="entity")

@@ -46,6 +46,9 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     if dtd is not None and list(dtd.iterentities()):
         raise FormatError("XML entity declarations are not allowed (they are never expanded)",
                           file=file, line=1)
+    if dtd is not None and (b"<!ATTLIST" in data or any(True for e in dtd.iterelements() if any(e.iterattributes()))):
+        raise FormatError("XML attribute declarations (<!ATTLIST>) are not allowed: their defaults would add "
+                          "attributes the file does not write (Kautham ignores them)", file=file, line=1)
     if info.system_url or info.public_id:
         raise FormatError("an external DTD is not allowed (its entities are never loaded or expanded)", file=file, line=1)
     for ent in root.iter(etree.Entity):
