@@ -336,3 +336,55 @@ def test_a_zero_size_inventor_shape_warns(tmp_path):
     flat.write_text(IV + "Separator {\n Cube { width 0 height 1 depth 1 }\n}\n")
     with pytest.warns(UserWarning, match=rf"{flat}:3: a Cube of size 0 1 1 is flat"):
         load_mesh(flat)
+
+
+def _binary_stl(triangles, declared=None) -> bytes:
+    import struct
+    tris = np.asarray(triangles, dtype="<f4").reshape(-1, 3, 3)
+    body = b"".join(b"\0" * 12 + t.tobytes() + b"\0\0" for t in tris)
+    return b"\0" * 80 + struct.pack("<I", len(tris) if declared is None else declared) + body
+
+
+TETRA = [[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]],
+         [[0, 0, 0], [0, 0, 1], [1, 0, 0]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]]]
+FACET = "facet normal 0 0 1\n outer loop\n{}  endloop\nendfacet\n"
+
+
+def _ascii_stl(*loops: str) -> bytes:
+    return ("solid t\n" + "".join(FACET.format(v) for v in loops) + "endsolid t\n").encode()
+
+
+V3 = "  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
+
+
+@pytest.mark.parametrize("name, data, words", [
+    ("nan.stl", _binary_stl([[[np.nan, 0, 0], [1, 0, 0], [0, 1, 0]]] + TETRA), "triangle 1 has a vertex coordinate"),
+    ("over.stl", _binary_stl(TETRA, declared=50), "declares 50 triangle(s)"),
+    ("under.stl", _binary_stl(TETRA, declared=1), "the file has 284 bytes (4 whole triangles)"),
+    ("four.stl", _ascii_stl(V3 + "  vertex 1 1 1\n"), "line 3: a facet's loop has 4 vertices"),
+    ("comma.stl", _ascii_stl("  vertex 0,5 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"), "line 4: a vertex is 3 numbers"),
+    ("inf.stl", _ascii_stl("  vertex inf 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"), "line 4: a vertex coordinate is not a finite"),
+    ("cut.stl", b"solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n", "ends inside a facet's loop"),
+    ("zero.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line 4: face index 0 names no vertex"),
+    ("far.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "face index 9 names no vertex (the file has 3"),
+    ("back.obj", b"v 0 0 0\nf -2 -1 -3\nv 1 0 0\nv 0 1 0\n", "face index -2 names no vertex"),
+])
+def test_a_mesh_file_laid_out_wrong_is_named_with_its_line(tmp_path, name, data, words):
+    """What trimesh would drop (a NaN triangle), wrap (OBJ index 0 -> the last vertex) or report in
+    its own terms is read first and named."""
+    path = tmp_path / name
+    path.write_bytes(data)
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert words in info.value.message and info.value.file == str(path)
+
+
+@pytest.mark.parametrize("name, data, faces", [
+    ("tetra.stl", _binary_stl(TETRA), 4),
+    ("tri.stl", _ascii_stl(V3), 1),
+    ("relative.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n", 1),
+])
+def test_well_formed_meshes_still_load(tmp_path, name, data, faces):
+    path = tmp_path / name
+    path.write_bytes(data)
+    assert len(load_mesh(path).faces) == faces

@@ -8,6 +8,7 @@ applied to each copy, so one file is parsed once whatever scales it is used with
 from __future__ import annotations
 
 import io
+import re
 from functools import lru_cache
 from pathlib import Path
 
@@ -212,12 +213,20 @@ def _read_parts(path: Path, convention: str) -> tuple[Part, ...]:
     elif suffix == ".dae":
         parts = collada_parts(path, convention)
     else:
+        layout = _LAYOUT_PROBLEMS.get(suffix)
+        why = layout(path, False) if layout is not None else None
+        if why:                              # read before trimesh, which drops or wraps what is wrong
+            raise MeshError(f"cannot read {suffix} file: {why}", file=str(path))
         try:
             scene = trimesh.load_scene(str(path), file_type=suffix[1:])
         except Exception as exc:  # trimesh's loaders raise many kinds of errors
-            why = _off_problem(path) if suffix == ".off" else None
+            why = layout(path, True) if layout is not None else None
             raise MeshError(f"cannot read {suffix} file: {why or exc}", file=str(path)) from None
         parts = _scene_parts(scene)
+        if layout is not None and not any(len(mesh.faces) for mesh, _ in parts):
+            why = layout(path, True)
+            if why:
+                raise MeshError(f"cannot read {suffix} file: {why}", file=str(path))
     parts = [(mesh, rgba) for mesh, rgba in parts if len(mesh.faces)]
     if not parts:
         raise MeshError("the file holds no triangles", file=str(path))
@@ -229,8 +238,101 @@ def _read_parts(path: Path, convention: str) -> tuple[Part, ...]:
     return tuple(parts)
 
 
-def _off_problem(path: Path) -> str | None:
-    """What is wrong with an OFF file's layout (header counts, vertex rows, face indices), or None."""
+_STL_RECORD = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
+_NON_FINITE = re.compile(rb"(?i)(?<![a-z_])[-+]?(nan|inf(inity)?)(?![a-z_])")
+
+
+def _stl_problem(path: Path, full: bool = True) -> str | None:
+    """What is wrong with an STL file's layout (a binary count that does not fit the file, facets
+    without 3 vertices, coordinates that are not finite numbers), or None. Without `full` an ASCII
+    file is only searched for non-finite numbers (a line-by-line read of a big file costs seconds)."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        return str(exc)
+    count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
+    fits = count >= 0 and len(data) == 84 + 50 * count
+    solid = data[:5].lower() == b"solid"          # ASCII, or a binary header that starts so
+    if not solid or (fits and b"facet" not in data[:4096]):
+        if count < 0:
+            return f"a binary STL has an 84-byte header; the file has {len(data)} bytes"
+        if not fits:
+            held = (len(data) - 84) // 50
+            return (f"the binary header declares {count} triangle(s) ({84 + 50 * count} bytes), the file has "
+                    f"{len(data)} bytes ({held} whole triangles)")
+        records = np.frombuffer(data, _STL_RECORD, count=count, offset=84)
+        bad = np.flatnonzero(~np.isfinite(records["vertices"]).all(axis=(1, 2)))
+        if bad.size:
+            return f"triangle {int(bad[0]) + 1} has a vertex coordinate that is not a finite number"
+        return None
+    found = _NON_FINITE.search(data)
+    if found:
+        number = data.count(b"\n", 0, found.start()) + 1
+        return f"line {number}: a vertex coordinate is not a finite number ({found.group().decode()!r})"
+    if not full:
+        return None
+    text = data.decode("latin-1")
+    in_loop, vertices, loop_line = False, 0, 0
+    for number, line in enumerate(text.splitlines(), 1):
+        words = line.split()
+        if not words:
+            continue
+        key = words[0].lower()
+        if key == "outer":
+            in_loop, vertices, loop_line = True, 0, number
+        elif key == "vertex":
+            if len(words) != 4:
+                return f"line {number}: a vertex needs 3 numbers, found {len(words) - 1}"
+            try:
+                [float(w) for w in words[1:]]
+            except ValueError:
+                return f"line {number}: a vertex is 3 numbers, found {line.strip()!r}"
+            vertices += 1
+        elif key == "endloop":
+            if vertices != 3:
+                return f"line {loop_line}: a facet's loop has {vertices} vertices, an STL facet has 3"
+            in_loop = False
+    if in_loop:
+        return f"line {loop_line}: the file ends inside a facet's loop"
+    return None
+
+
+def _obj_problem(path: Path, full: bool = True) -> str | None:
+    """What is wrong with an OBJ file's vertices and face indices (OBJ counts from 1; -1 is the last
+    vertex so far; 0 names none), or None."""
+    try:
+        text = path.read_text(errors="replace")
+    except OSError as exc:
+        return str(exc)
+    lines = text.splitlines()
+    total, vertices = sum(1 for line in lines if line.startswith("v ")), 0
+    for number, line in enumerate(lines, 1):
+        if line.startswith("v "):
+            values = line.split()[1:4]
+            try:
+                coords = [float(v) for v in values]
+            except ValueError:
+                return f"line {number}: a vertex is 3 numbers, found {line.strip()!r}"
+            if len(coords) < 3 or not all(np.isfinite(coords)):
+                return f"line {number}: a vertex is 3 finite numbers, found {line.strip()!r}"
+            vertices += 1
+        elif line.startswith("f "):
+            for token in line.split()[1:]:
+                try:
+                    i = int(token.split("/")[0])
+                except ValueError:
+                    return f"line {number}: a face index is an integer, found {token!r}"
+                if i == 0 or not -vertices <= i <= total:
+                    return (f"line {number}: face index {i} names no vertex (the file has {total}; OBJ counts "
+                            "from 1, and -1 is the last one so far)")
+    return None
+
+
+def _off_problem(path: Path, full: bool = True) -> str | None:
+    """What is wrong with an OFF file's layout (header counts, vertex rows, face indices), or None
+    (only looked at after trimesh failed: `full` False finds nothing)."""
+    if not full:
+        return None
     try:
         text = path.read_text(errors="replace")
     except OSError as exc:
@@ -298,3 +400,6 @@ def _rgba(geometry: trimesh.Trimesh):
     except AttributeError:
         return None
     return tuple(float(c) / 255.0 for c in np.asarray(color).reshape(-1)[:4])
+
+
+_LAYOUT_PROBLEMS = {".stl": _stl_problem, ".obj": _obj_problem, ".off": _off_problem}
