@@ -272,3 +272,24 @@ def test_an_output_named_like_a_folder_or_a_dangling_link_is_refused_before_plan
     link.symlink_to(tmp_path / "target.xml")
     assert main(["plan", str(EXAMPLE), "-o", str(link), "--seed", "1", "--force"]) == 0
     assert link.is_symlink() and read_taskfile(tmp_path / "target.xml").segments
+
+
+@pytest.mark.parametrize("links, ok", [(128, True), (129, False)])
+def test_a_robot_past_pybullets_link_limit_is_named_with_the_limit(tmp_path, capsys, links, ok):
+    box = '<visual><geometry><box size="0.001 0.001 0.001"/></geometry></visual>'
+    rows = ['<?xml version="1.0"?>', '<robot name="arm">', f'<link name="l0">{box}</link>']
+    for k in range(1, links):
+        rows.append(f'<link name="l{k}">{box}</link><joint name="j{k}" type="revolute"><parent link="l{k - 1}"/>'
+                    f'<child link="l{k}"/><origin xyz="0 0 0.01"/><axis xyz="0 0 1"/>'
+                    '<limit lower="-1" upper="1"/></joint>')
+    (tmp_path / "arm.urdf").write_text("\n".join(rows + ["</robot>"]))
+    (tmp_path / "arm.cntr").write_text('<?xml version="1.0"?><ControlSet><Control name="c1" eigValue="1.0">'
+                                       '<DOF name="arm/l1" value="1.0"/></Control></ControlSet>')
+    (tmp_path / "p.xml").write_text(
+        '<?xml version="1.0"?><Problem name="chain"><Robot robot="arm.urdf" scale="1.0">'
+        '<Home X="0" Y="0" Z="0" WX="0" WY="0" WZ="1" TH="0"/></Robot><Controls robot="arm.cntr"/>'
+        '<Planner><Parameters><Name>omplRRTConnect</Name></Parameters><Queries><Query><Init>0.5</Init>'
+        '<Goal>0.6</Goal></Query></Queries></Planner></Problem>')
+    code = main(["check", str(tmp_path / "p.xml")])
+    err = capsys.readouterr().err
+    assert (code == 0) if ok else (code == 2 and f"robot 'arm' has {links} links" in err and "at most 128" in err), err

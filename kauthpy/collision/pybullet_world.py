@@ -58,6 +58,8 @@ from .cspace import SliceTable, band, build_table, slice_polytopes
 from .fastcheck import CompiledChecker, Held, RobotSpec, prepare, self_pairs
 from .fastcheck import available as compiled_available
 from .hulls import TOLERANCE, HullCache, link_trimesh
+
+MAX_MULTIBODY_LINKS = 127    # measured: createMultiBody takes 127 links beside the base, GetJointInfo fails past
 from .world import CollisionReport, Contact
 
 HOT_PAIRS = 2       # link pairs found colliding lately, re-tested first by a fresh query
@@ -337,6 +339,10 @@ class PybulletWorld:
             orn.append(matrix_to_quat(link.origin[:3, :3]).tolist())
             parents.append(link.parent)     # pybullet: 0 is the base and k is link k-1, i.e. Kautham's k
         n = len(links) - 1
+        if n > MAX_MULTIBODY_LINKS:
+            raise ModelError(f"robot '{body.name}' has {len(links)} links; pybullet's collision world holds a "
+                             f"robot of at most {MAX_MULTIBODY_LINKS + 1} (a base and {MAX_MULTIBODY_LINKS} links)",
+                             file=str(model.file))
         home = np.array(body.home, float)
         # base mass > 0: a static base would never be tested against the (static) obstacles
         bid = p.createMultiBody(
