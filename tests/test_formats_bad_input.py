@@ -227,6 +227,8 @@ PROBLEM_CASES = [
     ("weight-huge", '<Home X="0"', '<WeightSE3 rho_t="1" rho_r="1e308"/>\n    <Home X="0"', FormatError,
      "<WeightSE3", "WeightSE3", "rho_r"),
     ("limits-inverted", 'min="0" max="1"', 'min="1" max="0"', FormatError, "<Limits", "Limits", "above max"),
+    ("scale-denormal", 'robot="arm.urdf"', 'robot="arm.urdf" scale="1e-300"', FormatError, "<Robot", "Robot",
+     "less than 1e-09"),
     ("scale-huge", 'robot="arm.urdf"', 'robot="arm.urdf" scale="1e300"', FormatError, "<Robot", "Robot",
      "at most"),
     ("home-huge", 'X="0" Y="0"', 'X="1e308" Y="0"', FormatError, "<Home", "Home", "at most"),
@@ -455,6 +457,9 @@ URDF_CASES = [
      '<joint name="j2"', "joint", "'floating'"),
     ("limits-inverted", 'lower="-1" upper="1"', 'lower="1" upper="-1"', ModelError, 'lower="1"', "limit",
      "above the upper"),
+    ("mesh-scale-denormal", f'<link name="l2">{BOX}</link>',
+     f'<link name="l2">{BOX}<collision><geometry><mesh filename="m.stl" scale="1e-320 1 1"/></geometry>'
+     '</collision></link>', ModelError, '<mesh filename="m.stl"', "mesh", "less than 1e-09"),
     ("joint-weight-zero", '<axis xyz="0 0 1"/>', '<axis xyz="0 0 1"/><weight value="0"/>', ModelError,
      '<weight value="0"', "weight", "positive"),
     ("joint-weight-negative", '<axis xyz="0 0 1"/>', '<axis xyz="0 0 1"/><weight value="-1"/>', ModelError,

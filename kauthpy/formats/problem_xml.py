@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import FormatError
-from .xmlio import (attr_bool, attr_bounded, attr_float, attr_str, child, children, parse_xml, tag,
+from .xmlio import (MIN_SCALE, attr_bool, attr_bounded, attr_float, attr_str, child, children, parse_xml, tag,
                     text_floats, to_float)
 
 
@@ -84,6 +84,9 @@ def _entity(el, kind: str, file: str, notes: list[str]) -> EntitySpec:
     attr = "robot" if kind == "robot" else "obstacle"
     path = attr_str(el, attr, file=file)
     scale = attr_bounded(el, "scale", 1.0, file=file, positive=True)
+    if scale < MIN_SCALE:
+        raise FormatError(f"attribute 'scale': a model scaled by less than {MIN_SCALE:g} vanishes, found "
+                          f"{el.get('scale')!r}", file=file, line=el.sourceline, element=tag(el))
     home = (0.0,) * 7
     limits: dict[str, tuple[float, float]] = {}
     weight = (1.0, 1.0)

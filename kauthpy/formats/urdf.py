@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
-from .xmlio import MAX_NUMBER, attr_bounded, child, children, decimal, nonfinite_word, parse_xml, tag
+from .xmlio import MAX_NUMBER, MIN_SCALE, attr_bounded, child, children, decimal, nonfinite_word, parse_xml, tag
 
 
 @dataclass(frozen=True)
@@ -105,9 +105,9 @@ def _geometry(el, file: str) -> GeometrySpec | None:
         if not fn:
             raise ModelError("<mesh> without a filename", file=file, line=s.sourceline, element="mesh")
         scale = _vec(s, "scale", (1.0, 1.0, 1.0), file)
-        if 0.0 in scale:
-            raise ModelError(f"attribute 'scale': a mesh scaled by 0 is flat, found {s.get('scale')!r}", file=file,
-                             line=s.sourceline, element="mesh")
+        if any(abs(f) < MIN_SCALE for f in scale):
+            raise ModelError(f"attribute 'scale': a mesh scaled by less than {MIN_SCALE:g} in size is flat or "
+                             f"vanishes, found {s.get('scale')!r}", file=file, line=s.sourceline, element="mesh")
         return GeometrySpec("mesh", (), fn, scale, xyz, rpy, s.sourceline)
     if s.tag == "box":
         if not (s.get("size") or "").strip():
