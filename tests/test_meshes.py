@@ -388,3 +388,18 @@ def test_well_formed_meshes_still_load(tmp_path, name, data, faces):
     path = tmp_path / name
     path.write_bytes(data)
     assert len(load_mesh(path).faces) == faces
+
+
+@pytest.mark.parametrize("text, words", [
+    ('<?xml version="1.0"?>\n<!DOCTYPE COLLADA [ <!ENTITY s SYSTEM "file:///etc/hostname"> ]>\n'
+     '<COLLADA><asset><contributor><author>&s;</author></contributor></asset></COLLADA>', "entity declarations"),
+    ('<COLLADA><asset><unit meter="abc"/></asset></COLLADA>', "<unit meter='abc'> is not a number"),
+    ('<COLLADA><asset/><library_visual_scenes/></COLLADA>', "no <geometry>"),
+    ("", "malformed XML"),
+])
+def test_a_collada_file_pycollada_refuses_is_named_in_kauthpys_words(tmp_path, text, words):
+    path = tmp_path / "m.dae"
+    path.write_text(text)
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert words in info.value.message and "NoneType" not in info.value.message

@@ -57,7 +57,7 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     return root
 
 
-def parse_xml(path: str | Path, what: str = "XML file") -> etree._Element:
+def parse_xml(path: str | Path, what: str = "XML file", max_bytes: int = _MAX_BYTES) -> etree._Element:
     """Read and safely parse an XML file, raising clear errors for missing or malformed files."""
     p = Path(path)
     kind = path_kind(p)
@@ -66,8 +66,8 @@ def parse_xml(path: str | Path, what: str = "XML file") -> etree._Element:
     if kind is not None:
         raise MissingFileError(f"{what} expected, found {kind}", file=str(p))
     size = p.stat().st_size
-    if size > _MAX_BYTES:
-        raise FormatError(f"{what} is {size} bytes, larger than the {_MAX_BYTES} allowed", file=str(p))
+    if size > max_bytes:
+        raise FormatError(f"{what} is {size} bytes, larger than the {max_bytes} allowed", file=str(p))
     return parse_xml_bytes(p.read_bytes(), str(p))
 
 

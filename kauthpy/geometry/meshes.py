@@ -21,6 +21,7 @@ from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere
 from kauthpy.formats.xmlio import MAX_NUMBER
 
 INVENTOR_SUFFIXES = (".iv", ".wrl")
+MAX_MESH_BYTES = 2 * 1024 ** 3            # a COLLADA file's XML is read whole, as pycollada reads it
 TRIMESH_SUFFIXES = (".stl", ".dae", ".obj", ".ply", ".off")
 SUPPORTED_SUFFIXES = INVENTOR_SUFFIXES + TRIMESH_SUFFIXES
 
@@ -126,6 +127,7 @@ def collada_parts(path, convention: str | None = None) -> list[Part]:
     `offset` the offset 0, as Assimp does (obstacles/ioclab/.../steel_cupboard.dae needs this).
     """
     path = Path(path)
+    _safe_xml(path)                         # entities and DTDs are refused before pycollada parses it
     frame = collada_frame(path, convention)
     try:
         scene = trimesh.load_scene(str(path), file_type="dae")
@@ -134,8 +136,41 @@ def collada_parts(path, convention: str | None = None) -> list[Part]:
             scene = trimesh.load_scene(io.BytesIO(_sanitized_collada(path)), file_type="dae",
                                        resolver=trimesh.resolvers.FilePathResolver(str(path)))
         except Exception as exc:
-            raise MeshError(f"cannot read COLLADA file: {exc}", file=str(path)) from None
+            why = _collada_problem(path) or f"pycollada: {type(exc).__name__}: {exc}"
+            raise MeshError(f"cannot read COLLADA file: {why}", file=str(path)) from None
     return [(mesh.apply_transform(frame), rgba) for mesh, rgba in _scene_parts(scene)]
+
+
+def _safe_xml(path: Path):
+    """The root of a COLLADA file read by kauthpy's safe parser; MeshError when it is not plain XML."""
+    from kauthpy.errors import KauthpyError
+    from kauthpy.formats.xmlio import parse_xml
+
+    try:
+        return parse_xml(path, "COLLADA file", max_bytes=MAX_MESH_BYTES)
+    except KauthpyError as exc:
+        where = f"line {exc.line}: " if exc.line else ""
+        raise MeshError(f"cannot read COLLADA file: {where}{exc.message}", file=str(path)) from None
+
+
+def _collada_problem(path: Path) -> str | None:
+    """What a COLLADA file pycollada refused lacks (the root, a number, geometry, a scene), or None."""
+    try:
+        root = _safe_xml(path)
+    except MeshError:                        # collada_parts read it safely already
+        return None
+    if etree.QName(root).localname != "COLLADA":
+        return f"the root element is <{etree.QName(root).localname}>, not <COLLADA>"
+    for unit in root.iterfind("{*}asset/{*}unit"):
+        try:
+            float(unit.get("meter", "1"))
+        except ValueError:
+            return f"line {unit.sourceline}: <unit meter={unit.get('meter')!r}> is not a number"
+    if root.find(".//{*}library_geometries/{*}geometry") is None:
+        return "it holds no <geometry> in a <library_geometries>"
+    if root.find("{*}scene") is None:
+        return "it has no <scene> (nothing places its geometry)"
+    return None
 
 
 def _collada_asset(path: Path) -> tuple[float, str]:
