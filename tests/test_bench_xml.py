@@ -86,6 +86,7 @@ def test_sweep_syntax(tmp_path):
     ('<Parameter Name="maxTime" Value="fast"/>', FormatError, "expected a number", 5),
     ('<Parameter Name="maxTime" Value="1_0"/>', FormatError, "expected a number, found '1_0'", 5),
     ('<Parameter Name="maxTime" Value="-1"/>', FormatError, "positive number of seconds", 5),
+    ('<Parameter Name="maxTime" Value="1e-320"/>', FormatError, "at least 1e-06 seconds", 5),
     ('<Parameter Name="maxMem" Value="0"/>', FormatError, "positive number of MB", 5),
     ('<Parameter Name="runCount" Value="-3"/>', FormatError, "whole number of runs", 5),
     ('<Parameter Name="runCount" Value="2.5"/>', FormatError, "whole number of runs", 5),
@@ -210,6 +211,7 @@ def test_plan_cross_product_of_prm_samplers_and_threshold(tmp_path):
     ('<Sweep Parameter="Rnage" Values="1 2"/>', PlannerError, "unknown parameter(s) 'Rnage'"),
     ('<Sweep Parameter="Range" Values="0.5 -1"/>', PlannerError, "'Range' = '-1' is not valid"),
     ('<Samplers Values="random halton"/>', PlannerError, "has no sampler parameter"),
+    ('<Sweep Parameter="Range" Values="0.5 1e-320"/>', PlannerError, "Range 1e-320 is too small"),
 ])
 def test_plan_refuses_bad_sweeps(tmp_path, body, error, words):
     from kauthpy.bench.runner import plan_benchmark

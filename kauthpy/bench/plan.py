@@ -125,7 +125,7 @@ def _sweep_points(entry: ProblemEntry) -> list[tuple[tuple[str, str, str], ...]]
 
 
 def _configs(exp: ExperimentSpec, file: str, notes: list[str]) -> list[PlannerConfig]:
-    from ..motion.params import KauthpyWarning, param_specs, resolve_params
+    from ..motion.params import MIN_RANGE, KauthpyWarning, param_specs, resolve_params
     from ..motion.registry import get_planner
 
     out: list[PlannerConfig] = []
@@ -146,7 +146,10 @@ def _configs(exp: ExperimentSpec, file: str, notes: list[str]) -> list[PlannerCo
                                    element=s.element)
             for v in s.values:
                 try:
-                    resolve_params(pname, {s.parameter: v}, strict=True)
+                    resolved = resolve_params(pname, {s.parameter: v}, strict=True)
+                    if 0 < (resolved.get("Range") or 1.0) < MIN_RANGE:     # too small in any space
+                        raise PlannerError(f"{pname}: Range {v} is too small: no Kautham control space is "
+                                           f"small enough for a Range below {MIN_RANGE:g}")
                 except PlannerError as e:
                     raise PlannerError(e.message, file=file, line=s.line, element=s.element) from None
         file_params = {k: v for k, v, _ in spec.planner.params}

@@ -114,10 +114,11 @@ def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
 
 def check_seconds(value: float | None, option: str) -> None:
     """A time option (--time, --budget, --max-time): None, or positive seconds up to MAX_TIME."""
+    from ..formats.xmlio import MIN_TIME
     from ..motion.params import MAX_TIME
 
-    if value is not None and not 0 < value <= MAX_TIME:
-        raise KauthpyError(f"{option} must be a positive number of seconds up to {MAX_TIME:g}, found {value}")
+    if value is not None and not MIN_TIME <= value <= MAX_TIME:
+        raise KauthpyError(f"{option} must be a number of seconds from {MIN_TIME:g} to {MAX_TIME:g}, found {value}")
 
 
 def parse_params(items: list[str]) -> dict[str, str]:

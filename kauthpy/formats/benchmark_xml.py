@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 from ..errors import FormatError, MissingFileError
-from .xmlio import children, decimal, nonfinite_word, parse_xml_bytes, tag
+from .xmlio import MIN_TIME, children, decimal, nonfinite_word, parse_xml_bytes, tag
 from ..fileio import regular
 
 SAMPLER_KEY = "Sampler 0(r) 1(h) 2(sdk) 3(g)"
@@ -162,6 +162,9 @@ def _parameter_value(name: str, text: str, *, file: str, line: int):
         unit = "seconds" if name == "maxTime" else "MB"
         raise FormatError(f"{what}: expected a positive number of {unit}, found {text!r}", file=file,
                           line=line, element=el)
+    if name == "maxTime" and v < MIN_TIME:
+        raise FormatError(f"{what}: expected at least {MIN_TIME:g} seconds (OMPL counts microseconds), found "
+                          f"{text!r}", file=file, line=line, element=el)
     if name == "timeBetweenUpdates" and v < 0:
         raise FormatError(f"{what}: expected a number >= 0, found {text!r}", file=file, line=line,
                           element=el)

@@ -135,6 +135,7 @@ def attr_float(el, name: str, default: float | None, *, file: str) -> float:
 
 MAX_NUMBER = 1e6   # lengths, angles, coordinates, scales in Kautham's files: larger ones are mistakes (and overflow)
 MIN_SCALE = 1e-9          # a smaller scale (of a model or a mesh axis) leaves nothing to collide
+MIN_TIME = 1e-6           # seconds: OMPL's clocks count microseconds; a shorter limit is no time at all
 
 
 def attr_bounded(el, name: str, default: float | None, *, file: str, positive: bool = False,
