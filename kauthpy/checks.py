@@ -161,7 +161,8 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
                   {k.replace("_", "").replace("-", "").casefold() for k in arities}]
         report.summary.append("plugins: " + (", ".join(f"{p.name} ({p.file.name}, {p.origin})" for p in served)
                                              or "none"))
-        for issue in check_actions(registry, cfg, arities):
+        where = None if domain is None else {a.name: (domain.file, a.line) for a in domain.actions}
+        for issue in check_actions(registry, cfg, arities, where):
             (report.errors.append(_issue_error(issue)) if issue.level == "error"
              else report.warnings.append(str(issue)))
     if f.kautham.path is not None and regular(f.kautham.path):

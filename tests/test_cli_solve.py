@@ -299,3 +299,25 @@ def test_a_durative_action_is_refused_by_check_and_by_solve_before_planning(scen
     assert nothing_written(out)
     assert main(["check", str(scene / CFG_NAME)]) == 2
     assert want in capsys.readouterr().err
+
+
+def test_a_pddl_action_without_a_plugin_is_named_at_its_domain_line(scene, capsys):
+    domain = scene / "block_domain.pddl"
+    edit(domain, "(:action move", "(:action drive")
+    line = domain.read_text().splitlines().index("  (:action drive") + 1
+    code, out = solve(scene)
+    err = capsys.readouterr().err
+    assert code == 2 and f"block_domain.pddl:{line}: (:action drive): no action plugin for 'drive'" in err, err
+    assert "<Move" in err and "names no action of the PDDL domain" in err     # the tampconfig's warnings too
+    assert nothing_written(out)
+
+
+def test_check_warns_of_a_plugin_whose_file_names_another_action(scene, tmp_path, capsys):
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    (folder / "PICK.py").write_text("from kauthpy.tamp.protocol import Action\n\n"
+                                    "def refine(ctx):\n    yield from ()\n\n"
+                                    "ACTION = Action(refine, name='move')\n")
+    main(["check", str(scene / CFG_NAME), "--actions", str(folder)])
+    out = capsys.readouterr().out
+    assert "warning: " in out and "PICK.py serves the action 'move' (its ACTION's name), not 'pick'" in out

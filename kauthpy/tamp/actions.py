@@ -402,8 +402,11 @@ def check_plugin(plugin: ActionPlugin, entry: ActionEntry, config: TampConfigSpe
 
 
 def check_actions(registry: ActionRegistry, config: TampConfigSpec | None = None,
-                  domain: Mapping[str, int] | None = None) -> list[Issue]:
-    """Plugin findings for `kauthpy check`: load errors, PDDL actions without a plugin, entry checks."""
+                  domain: Mapping[str, int] | None = None,
+                  where: Mapping[str, tuple[str | None, int | None]] | None = None) -> list[Issue]:
+    """Plugin findings for `kauthpy check`: load errors, PDDL actions without a plugin, entry checks.
+
+    `domain` maps each PDDL action to its arity, `where` to its (domain file, line)."""
     issues = [Issue.from_error(e) for e in registry.errors]
     domain_keys = {action_key(k): (k, v) for k, v in (domain or {}).items()}
     for key, (name, arity) in domain_keys.items():
@@ -411,8 +414,14 @@ def check_actions(registry: ActionRegistry, config: TampConfigSpec | None = None
             plugin = registry.get(name)
         except ActionPluginError as exc:
             if exc.key != key or exc.rank is None:      # not already listed as a load error
-                issues.append(Issue.from_error(exc))
+                file, line = (where or {}).get(name, (None, None))
+                issues.append(Issue.error(f"(:action {name}): {exc.message}", file=file, line=line)
+                              if file else Issue.from_error(exc))
             continue
+        stem = action_key(plugin.file.stem)
+        if stem != key and stem in domain_keys and plugin.origin != BUILTIN:
+            issues.append(Issue.warning(f"{plugin.file.name} serves the action '{name}' (its ACTION's name), "
+                                        f"not '{domain_keys[stem][0]}' as its file name says", file=plugin.file))
         if plugin.arity is not None and arity is not None and plugin.arity != arity:
             issues.append(Issue.error(f"plugin {plugin.name} declares arity {plugin.arity} but the PDDL "
                                       f"action {name} takes {arity} parameters", file=plugin.file))

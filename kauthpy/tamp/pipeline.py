@@ -23,6 +23,7 @@ from __future__ import annotations
 import logging
 import os
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterator, Sequence
@@ -178,7 +179,15 @@ class _Setup:
     params: dict[str, tuple[str, ...]]
 
 
+class TampConfigWarning(UserWarning):
+    """Something in a tampconfig or its plugins that kauthpy check warns about, seen by solve too."""
+
+
 def _raise_first(issues, what: str) -> None:
+    issues = list(issues)
+    for i in issues:
+        if i.level == "warning":
+            warnings.warn(TampConfigWarning(str(i)), stacklevel=3)
     errors = [i for i in issues if i.level == "error"]
     if errors:
         extra = f" (and {len(errors) - 1} more; run kauthpy check)" if len(errors) > 1 else ""
@@ -198,7 +207,8 @@ def load_setup(tampconfig: str | Path, actions_dirs: Sequence[str | Path] = (), 
     _raise_first([Issue.from_error(e) for e in domain_errors(domain, cfg.files.pddl_domain.path)], "PDDL domain")
     arities = {a.name: len(a.parameters) for a in domain.actions}
     registry = load_actions(action_search_path(tampconfig, actions_dirs), arities=arities)
-    _raise_first(check_actions(registry, cfg, arities), "plugins")
+    where = {a.name: (domain.file, a.line) for a in domain.actions}
+    _raise_first(check_actions(registry, cfg, arities, where), "plugins")
     kproblem = load_problem(cfg.files.kautham.path, models)
     _raise_first([Issue.from_error(e) for e in reference_errors(cfg, kproblem)], "problem references")
     params = {a.name: tuple(str(p.name).lstrip("?") for p in a.parameters) for a in domain.actions}
