@@ -3,11 +3,14 @@
 A Kautham problem (<Problem>) is loaded with its models, control files, planner and query; a
 tampconfig (<Config>) is checked with every file it names: the PDDL domain and problem, the Kautham
 problem (as above), the control files and the length and range of every control vector, and the
-action plugins (one per PDDL action, each entry checked by its plugin). `check_file` picks by root tag.
+action plugins (one per PDDL action, each entry checked by its plugin). A benchmark file (<Benchmark>)
+is planned as `kauthpy benchmark` plans it and each problem it names is checked; a task file (<Task>)
+is read (replaying it needs its problem: `kauthpy validate`). `check_file` picks by root tag.
 """
 
 from __future__ import annotations
 
+import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -100,18 +103,80 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
     return report
 
 
+_FIRST_TAG = re.compile(rb"\A(?:\s+|<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^[>]*(?:\[.*?\])?\s*>)*<([A-Za-z_][\w.:-]*)", re.S)
+
+
 def root_tag(path: str | Path) -> str:
-    """The root element's tag of an XML file (FormatError/MissingFileError when it does not parse)."""
+    """The root element's tag of an XML file (FormatError/MissingFileError when it does not parse);
+    a benchmark file of several top-level <Benchmark> elements (Kautham reads those) is 'Benchmark'."""
+    from .errors import FormatError
     from .formats.xmlio import parse_xml, tag
 
-    return tag(parse_xml(path, "file to check"))
+    try:
+        return tag(parse_xml(path, "file to check"))
+    except FormatError:
+        found = _FIRST_TAG.match(Path(path).read_bytes().lstrip(b"\xef\xbb\xbf"))
+        if found and found.group(1) == b"Benchmark":
+            return "Benchmark"
+        raise
 
 
 def check_file(path: str | Path, models: tuple = (), actions_dirs: tuple = ()) -> CheckReport:
-    """check_problem or check_tampconfig_file, by the file's root tag."""
-    if root_tag(path) == "Config":
+    """check_problem, check_tampconfig_file, check_benchmark_file or check_task_file, by the root tag."""
+    kind = root_tag(path)
+    if kind == "Config":
         return check_tampconfig_file(path, models, actions_dirs)
+    if kind == "Benchmark":
+        return check_benchmark_file(path, models)
+    if kind == "Task":
+        return check_task_file(path)
     return check_problem(path, models)
+
+
+def check_benchmark_file(path: str | Path, models: tuple = ()) -> CheckReport:
+    """Plan a benchmark file as `kauthpy benchmark` would (planners, sweeps, log names) and check
+    every problem file it names; nothing is run and nothing is written."""
+    from .bench.plan import plan_benchmark
+
+    report = CheckReport(str(path))
+    plan = plan_benchmark(path, models=tuple(models))    # a file that cannot be planned is final
+    for e in plan.experiments:
+        runs = e.spec.run_count
+        report.summary.append(f"experiment {e.spec.name!r}: {len(e.configs)} planner configuration(s) x {runs} "
+                              f"run(s), maxTime {e.spec.max_time:g} s, log {e.log_name}")
+        report.warnings.extend(e.notes)
+    seen: list[Path] = []
+    for e in plan.experiments:
+        for entry in e.spec.problems:
+            if entry.file in seen:
+                continue
+            seen.append(entry.file)
+            try:
+                sub = check_problem(entry.file, models)
+            except KauthpyError as exc:
+                report.errors.append(exc)
+                continue
+            report.summary.extend(f"{entry.written}: {line}" for line in sub.summary)
+            report.warnings.extend(sub.warnings)
+            report.errors.extend(sub.errors)
+    return report
+
+
+def check_task_file(path: str | Path) -> CheckReport:
+    """Read a Kautham task file (its blocks and Conf rows); replaying it needs its problem: validate."""
+    from .formats.taskfile_xml import read_taskfile
+
+    task = read_taskfile(path)                            # a malformed task file is final
+    report = CheckReport(str(path))
+    kinds = [s.kind for s in task.segments]
+    counts = ", ".join(f"{kinds.count(k)} {k}" for k in dict.fromkeys(kinds)) or "no blocks"
+    widths = sorted({s.width for s in task.segments if s.confs})
+    report.summary.append(f"task file: {counts}; {sum(len(s.confs) for s in task.segments)} Confs of "
+                          f"{' or '.join(map(str, widths)) or 'no'} numbers; {len(task.initial_state)} object(s) "
+                          "in <Initialstate>")
+    report.summary.append(f"its paths are replayed against their problem by: kauthpy validate {path} "
+                          "--problem PROBLEM.xml (or --tampconfig CFG.xml)")
+    return report
 
 
 def _issue_error(issue) -> KauthpyError:

@@ -293,3 +293,32 @@ def test_a_robot_past_pybullets_link_limit_is_named_with_the_limit(tmp_path, cap
     code = main(["check", str(tmp_path / "p.xml")])
     err = capsys.readouterr().err
     assert (code == 0) if ok else (code == 2 and f"robot 'arm' has {links} links" in err and "at most 128" in err), err
+
+
+def test_check_plans_a_benchmark_file_of_two_experiments_and_checks_its_problems(tmp_path, capsys):
+    bench = tmp_path / "two.xml"
+    bench.write_text(f"""<?xml version="1.0"?>
+<Benchmark Name="a"><Problem File="{EXAMPLE}" PlannerAlias="RRTC"><Sweep Parameter="Range" Values="0.1 0.2"/>
+</Problem><Parameter Name="runCount" Value="3"/></Benchmark>
+<Benchmark Name="b"><Problem File="{EXAMPLE}" PlannerAlias="RRTC"/><Parameter Name="maxTime" Value="2"/></Benchmark>
+""")
+    assert main(["check", str(bench)]) == 0
+    out = capsys.readouterr().out
+    assert "experiment 'a': 2 planner configuration(s) x 3 run(s)" in out and "experiment 'b': 1 planner" in out
+    assert "bar_doorway.xml: query goal: collision-free" in out and out.rstrip().endswith("ok")
+    assert not list(tmp_path.glob("*.db"))                      # planned, nothing run or written
+    bench.write_text(bench.read_text().replace('Values="0.1 0.2"', 'Values="0.1 -2"'))
+    assert main(["check", str(bench)]) == 2
+    assert "'Range' = '-2' is not valid" in capsys.readouterr().err
+
+
+def test_check_reads_a_task_file_and_points_to_validate(tmp_path, capsys):
+    out = tmp_path / "path.xml"
+    assert main(["plan", str(EXAMPLE), "-o", str(out), "--seed", "1"]) == 0
+    capsys.readouterr()
+    assert main(["check", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "task file: 1 Transit;" in text and "kauthpy validate" in text
+    out.write_text(out.read_text().replace("<Conf>", "<Conf>x ", 1))
+    assert main(["check", str(out)]) == 2
+    assert "expected a number" in capsys.readouterr().err

@@ -1,9 +1,11 @@
-"""Check a Kautham problem or a tampconfig with everything it names and report what is wrong.
+"""Check a Kautham problem, tampconfig, benchmark or task file with everything it names and report what is wrong.
 
 A problem (<Problem>): its models, control files, planner, parameters and query. A tampconfig
 (<Config>): the PDDL domain and problem, the Kautham problem, the control files and every control
 vector against its control file, and the action plugins (--actions folders, actions/ beside the
-tampconfig, the built-ins): one per PDDL action, each entry checked by its plugin. Exit 0 when fine.
+tampconfig, the built-ins): one per PDDL action, each entry checked by its plugin. A benchmark file
+(<Benchmark>): planned as `kauthpy benchmark` plans it, each problem it names checked, nothing run.
+A task file (<Task>): read; `kauthpy validate` replays it against its problem. Exit 0 when fine.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from ..options import add_json, add_models
 
 
 def add_arguments(p) -> None:
-    p.add_argument("file", help="Kautham problem file or tampconfig (.xml)")
+    p.add_argument("file", help="Kautham problem file, tampconfig, benchmark file or task file (.xml)")
     p.add_argument("--actions", action="append", default=[], metavar="DIR",
                    help="a folder of action plugins, searched before actions/ beside a tampconfig (repeatable)")
     add_models(p)
