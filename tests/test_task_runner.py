@@ -34,6 +34,7 @@ def sleeper(tmp_path: Path) -> tuple[Path, Path]:
     """A 'planner' that records its process group, starts a child and sleeps."""
     pidfile = tmp_path / "pgid"
     exe = script(tmp_path, "sleepy-planner", f"""\
+        pwd > {pidfile}.cwd
         sed 's/.*) //' /proc/$$/stat | cut -d' ' -f3 > {pidfile}
         sleep 300 &
         echo "searching..."
@@ -234,10 +235,16 @@ def test_no_planner_outlives_a_killed_kauthpy(tmp_path, sig):
     exe, pidfile = sleeper(tmp_path)
     proc, pgid = _runner_process(exe, pidfile)
     assert live_members(pgid)                           # the planner and its child are running
+    folder = Path(Path(f"{pidfile}.cwd").read_text().strip())
+    assert folder.is_dir() and folder.name.startswith("kauthpy-sleepy-")
     proc.send_signal(sig)
     proc.wait(timeout=30)
     assert proc.returncode == -sig                      # no cleanup code of ours ran
     assert _gone_within(pgid, 5)                        # the guard saw us go and killed the group
+    deadline = time.monotonic() + 5
+    while folder.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not folder.exists()                          # and removed the planner's temporary folder
 
 
 def test_no_planner_outlives_a_stopped_kauthpy(tmp_path):

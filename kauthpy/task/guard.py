@@ -1,11 +1,12 @@
 """Keeps a planner's process group from outliving kauthpy, however kauthpy ends.
 
-Run by the planner runner as `python -I -S guard.py FD LIMIT -- ARGV...` in the planner's own
+Run by the planner runner as `python -I -S guard.py FD LIMIT FOLDER -- ARGV...` in the planner's own
 session, so this process leads the group the planner and its children join. It starts ARGV, then
 waits for the first of three things: the planner ends (this process exits the same way, its code
 or its signal), the pipe FD reaches end-of-file (every writer is gone: kauthpy exited, crashed, was
 killed with SIGKILL), or LIMIT seconds pass (kauthpy is alive but stuck or stopped). In the last
-two cases it kills the whole group. SIGTERM, SIGHUP and SIGINT sent to the group do not end it
+two cases it kills the whole group; when kauthpy is gone it also removes FOLDER, the planner's
+temporary folder that kauthpy would have removed. SIGTERM, SIGHUP and SIGINT sent to the group do not end it
 early: the runner sends SIGTERM to ask the planner to stop and SIGKILL to end everyone.
 
 Standard library only, and cheap to start: it is not imported as part of kauthpy.
@@ -51,8 +52,54 @@ def _spawn(argv):
     return pid
 
 
-def _wait(pid, watch_fd, deadline):
-    """Wait for pid's status; kill the group when watch_fd closes or the deadline passes."""
+def _group_members(pgid):
+    """The other live processes of a process group (read from /proc), or None without /proc."""
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return None
+    out = []
+    for name in entries:
+        if not name.isdigit() or int(name) == pgid:
+            continue
+        try:
+            with open(f"/proc/{name}/stat", "rb") as f:
+                fields = f.read().rsplit(b")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if int(fields[2]) == pgid and fields[0] != b"Z":
+            out.append(int(name))
+    return out
+
+
+def _orphaned(folder):
+    """kauthpy is gone: kill the rest of the group, remove the planner's folder, then go too."""
+    me = os.getpid()
+    for _ in range(200):
+        members = _group_members(me)
+        if members is None:                  # no /proc: the group goes at once, the folder stays
+            break
+        if not members:
+            import shutil
+            shutil.rmtree(folder, ignore_errors=True)
+            break
+        for pid in members:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+        try:
+            while os.waitpid(-1, os.WNOHANG)[0]:
+                pass
+        except ChildProcessError:
+            pass
+        time.sleep(0.01)
+    os.killpg(0, signal.SIGKILL)
+
+
+def _wait(pid, watch_fd, deadline, folder):
+    """Wait for pid's status; end the group when watch_fd closes (and remove `folder`) or the
+    deadline passes (the folder stays: kauthpy reads the logs in it)."""
     try:
         pidfd = os.pidfd_open(pid)
     except (AttributeError, OSError):
@@ -71,7 +118,7 @@ def _wait(pid, watch_fd, deadline):
         timeout = min(left, _POLL if pidfd is None else _LONGEST)
         ready = [fd for fd, _ in poller.poll(timeout * 1000.0)]
         if watch_fd in ready:
-            os.killpg(0, signal.SIGKILL)
+            _orphaned(folder)
 
 
 def _exit_like(status):
@@ -85,8 +132,8 @@ def _exit_like(status):
 
 
 def main(args):
-    watch_fd, limit = int(args[0]), float(args[1])
-    argv = args[3:] if args[2:3] == ["--"] else args[2:]
+    watch_fd, limit, folder = int(args[0]), float(args[1]), args[2]
+    argv = args[4:] if args[3:4] == ["--"] else args[3:]
     for sig in (signal.SIGTERM, signal.SIGHUP, signal.SIGINT):
         signal.signal(sig, _ignore)
     deadline = time.monotonic() + limit
@@ -95,7 +142,7 @@ def main(args):
     except OSError as e:
         os.write(2, f"{EXEC_ERROR} {e.errno}\n".encode())
         os._exit(EXEC_ERROR_CODE)
-    _exit_like(_wait(pid, watch_fd, deadline))
+    _exit_like(_wait(pid, watch_fd, deadline, folder))
 
 
 if __name__ == "__main__":

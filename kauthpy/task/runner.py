@@ -276,7 +276,7 @@ def _start(argv, folder: Path, out, err, env, time_limit: float) -> tuple[subpro
     try:
         backstop = max(time_limit, 0.0) + _TERM_GRACE + _GUARD_MARGIN
         proc = subprocess.Popen([sys.executable, "-I", "-S", guard.__file__, str(rd), repr(backstop),
-                                 "--", *argv], cwd=folder, stdin=subprocess.DEVNULL, stdout=out,
+                                 str(folder), "--", *argv], cwd=folder, stdin=subprocess.DEVNULL, stdout=out,
                                 stderr=err, start_new_session=True, env=env, pass_fds=(rd,))
     except BaseException:
         os.close(wr)
