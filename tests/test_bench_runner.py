@@ -140,6 +140,12 @@ def test_refuses_another_benchmarks_folder_and_keeps_its_runs(tmp_path):
     (tmp_path / "file").write_text("x")
     with pytest.raises(StoreError, match="not a folder"):
         run_benchmark(plan_benchmark(bench_file(tmp_path)), tmp_path / "file", runner=FakeRuns())
+    stray = tmp_path / "stray"
+    stray.mkdir()
+    (stray / "bench.db-wal").write_bytes(b"a write-ahead log of some other database")
+    with pytest.raises(StoreError, match="is left from a database that is gone"):
+        run_benchmark(plan_benchmark(bench_file(tmp_path)), stray, seed=1, runner=FakeRuns())
+    assert [p.name for p in stray.iterdir()] == ["bench.db-wal"]
 
 
 def test_a_dead_run_process_is_a_crash_run(tmp_path):

@@ -322,3 +322,10 @@ def test_check_reads_a_task_file_and_points_to_validate(tmp_path, capsys):
     out.write_text(out.read_text().replace("<Conf>", "<Conf>x ", 1))
     assert main(["check", str(out)]) == 2
     assert "expected a number" in capsys.readouterr().err
+
+
+def test_benchmark_report_of_a_file_says_it_is_no_folder(tmp_path, capsys):
+    f = tmp_path / "results"
+    f.write_text("not a folder")
+    assert main(["benchmark", "report", str(f)]) == 2
+    assert "a results folder expected, found a file" in capsys.readouterr().err

@@ -22,6 +22,7 @@ from pathlib import Path
 import sqlite_utils
 
 from ..errors import KauthpyError
+from ..fileio import MISSING, path_kind
 from .layout import log_name, log_name_problem, nested
 from .log import RUN_COLUMNS, RUN_PROPERTIES, STATUS_ENUM, LogExperiment, LogPlanner, column
 
@@ -121,7 +122,9 @@ def find_database(folder: Path, digest: str) -> Path | None:
 def only_database(folder: Path) -> Path:
     """The one benchmark database of a results folder (for reports)."""
     if not folder.is_dir():
-        raise StoreError(f"results folder {folder} not found")
+        kind = path_kind(folder)
+        raise StoreError(f"results folder {folder} not found" if kind == MISSING else
+                         f"{folder}: a results folder expected, found " + ("a file" if kind is None else kind))
     dbs = [db for db in sorted(folder.glob("*.db")) if describe(db) is not None]
     if not dbs:
         raise StoreError(f"{folder} holds no kauthpy benchmark database (*.db)")
@@ -217,6 +220,11 @@ class BenchmarkStore:
             store._update_run_counts(experiments)
             return store, True
         final = folder / name
+        for suffix in ("-wal", "-shm", "-journal"):   # sqlite would replay or drop them into the new file
+            stray = folder / f"{name}{suffix}"
+            if os.path.lexists(stray) and not os.path.lexists(final):
+                raise StoreError(f"{stray} is left from a database that is gone; remove it (or use another -o "
+                                 "folder) before a new benchmark database is made there (nothing was changed)")
         tmp = folder / f".{name}.{os.getpid()}.partial"
         try:
             _create(tmp, experiments)
