@@ -403,3 +403,10 @@ def test_a_collada_file_pycollada_refuses_is_named_in_kauthpys_words(tmp_path, t
     with pytest.raises(MeshError) as info:
         load_mesh(path)
     assert words in info.value.message and "NoneType" not in info.value.message
+
+
+def test_a_mesh_of_triangles_without_area_warns(tmp_path):
+    path = tmp_path / "line.stl"
+    path.write_bytes(_binary_stl([[[0, 0, 0], [1, 0, 0], [2, 0, 0]]]))
+    with pytest.warns(UserWarning, match="have no area"):
+        assert len(load_mesh(path).faces) == 1

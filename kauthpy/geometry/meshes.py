@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import re
+import warnings
 from functools import lru_cache
 from pathlib import Path
 
@@ -270,7 +271,15 @@ def _read_parts(path: Path, convention: str) -> tuple[Part, ...]:
         if not reach <= MAX_NUMBER:         # NaN, inf, or a scale or unit gone wrong
             raise MeshError(f"a vertex coordinate is {reach:g}; expected finite coordinates of at most "
                             f"{MAX_NUMBER:g} in size", file=str(path))
+    if not any(float(mesh.area) > 0.0 for mesh, _ in parts):
+        warnings.warn(MeshWarning(f"{path}: its {sum(len(m.faces) for m, _ in parts)} triangle(s) have no area "
+                                  "(every one is a line or a point): the model is as good as absent"),
+                      stacklevel=2)
     return tuple(parts)
+
+
+class MeshWarning(UserWarning):
+    """A mesh file that loads but is very likely not what was meant."""
 
 
 _STL_RECORD = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
