@@ -63,7 +63,7 @@ def test_validate_a_conf_at_1e308(tmp_path):
 
 
 @pytest.mark.parametrize("args, words", [
-    (["--time", "1e300"], ["--time", "up to 1e+06"]),
+    (["--time", "1e300"], ["--time", "to 1e+06"]),
     (["--param", "Range=1e-20"], ["Range 1e-20 is too small"]),
 ])
 def test_plan_limits(args, words):
