@@ -118,8 +118,10 @@ def main(argv: list[str] | None = None) -> int:
         "| `kauthpy check` on | cold [s] | warm [s] |", "|---|---|---|", *rows, "",
         "Before d6ebaac the soup took 72.7 s cold: the search for convex parts built one trimesh mesh per "
         "connected part (327,680 of them); it now groups face indices and builds a mesh only for parts "
-        "of at least 64 triangles. The sphere is one closed convex part: its hull (qhull through trimesh, "
-        "about 3.7 s) is computed in every process, as obstacles' convex parts are not cached on disk.", ""])
+        "of at least 64 triangles. Since bc7f63b an obstacle's convex parts are kept on disk beside the "
+        "robots' hulls: a warm run skips the welding, the parts and qhull (the sphere warm 10.5 -> 5.8 s, "
+        "the soup 7.4 -> 5.1 s, Tiago 3.1 -> 2.7 s); what is left warm is loading the mesh and building "
+        "pybullet's shapes.", ""])
     return publish(HEADING, text, args.no_docs)
 
 
