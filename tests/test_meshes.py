@@ -275,9 +275,15 @@ def test_broken_files_are_mesh_errors_naming_the_file(tmp_path):
 def test_a_broken_off_file_says_what_its_layout_lacks(tmp_path, text, says):
     path = tmp_path / "broken.off"
     path.write_text(text)
+    assert refused(path).message == f"cannot read .off file: {says}"
+
+
+def refused(path: Path) -> MeshError:
+    """The MeshError loading `path` raises, checked to name the file."""
     with pytest.raises(MeshError) as info:
         load_mesh(path)
-    assert info.value.file == str(path) and info.value.message == f"cannot read .off file: {says}"
+    assert info.value.file == str(path)
+    return info.value
 
 
 def test_parse_errors_keep_their_line(tmp_path):
@@ -374,9 +380,7 @@ def test_a_mesh_file_laid_out_wrong_is_named_with_its_line(tmp_path, name, data,
     its own terms is read first and named."""
     path = tmp_path / name
     path.write_bytes(data)
-    with pytest.raises(MeshError) as info:
-        load_mesh(path)
-    assert words in info.value.message and info.value.file == str(path)
+    assert words in refused(path).message
 
 
 @pytest.mark.parametrize("name, data, faces", [
@@ -400,9 +404,8 @@ def test_well_formed_meshes_still_load(tmp_path, name, data, faces):
 def test_a_collada_file_pycollada_refuses_is_named_in_kauthpys_words(tmp_path, text, words):
     path = tmp_path / "m.dae"
     path.write_text(text)
-    with pytest.raises(MeshError) as info:
-        load_mesh(path)
-    assert words in info.value.message and "NoneType" not in info.value.message
+    message = refused(path).message
+    assert words in message and "NoneType" not in message
 
 
 def test_a_mesh_of_triangles_without_area_warns(tmp_path):
