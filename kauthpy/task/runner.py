@@ -5,7 +5,8 @@ session (so its process group holds the planner and every child it starts), wait
 `time_limit` seconds, and then kills the whole group: on a timeout, on KeyboardInterrupt or any
 other exception, and after a normal exit too (stragglers). The group's leader is a small guard
 (`guard.py`) that starts the planner and kills the group itself when this process goes away
-without doing so (SIGKILL, a crash) or stops answering past the limit, so no planner outlives us. While a run is live this process is a
+without doing so (SIGKILL, a crash) or stops answering past the limit, so no planner outlives us.
+While a run is live this process is a
 child subreaper (Linux), so grandchildren orphaned by the kill are reparented here and reaped
 instead of lingering as zombies. Live groups are also killed at interpreter exit. Stdout and
 stderr go to files in the folder (no pipe can fill up), come back in the result, and the folder

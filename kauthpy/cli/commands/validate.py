@@ -38,13 +38,14 @@ def run(args) -> int:
 
     report = replay_file(args.taskfile, problem=args.problem, tampconfig=args.tampconfig,
                          models=tuple(args.models), resolution=args.resolution)
-    if report.mismatched and not args.json:     # bad input: one line, the file and the block's line
+    misfit = None
+    if report.mismatched:                       # bad input: one line, the file and the block's line
         first = report.mismatched[0]
-        raise KauthpyError(str(first) if first.block is not None or first.line is None else first.message,
-                           file=str(args.taskfile), line=first.line)
+        misfit = KauthpyError(first.message if first.block is None else str(first), file=str(args.taskfile),
+                              line=first.line)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
-    else:
+    elif misfit is None:
         for b in report.blocks:
             held = f" {', '.join(b.objects)}" if b.objects else ""
             status = "ok" if b.errors == 0 else f"{b.errors} invalid"
@@ -55,8 +56,8 @@ def run(args) -> int:
             print(f"  {e}")
         print(report.summary())
     sys.stdout.flush()
-    if report.mismatched:
-        raise KauthpyError(f"{args.taskfile}: {report.mismatched[0]}")
+    if misfit is not None:
+        raise misfit
     if not report.ok:
         n = len(report.errors)
         raise InvalidTaskError(f"{args.taskfile}: the path is not valid ({n} error(s)"
