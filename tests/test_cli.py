@@ -329,3 +329,26 @@ def test_benchmark_report_of_a_file_says_it_is_no_folder(tmp_path, capsys):
     f.write_text("not a folder")
     assert main(["benchmark", "report", str(f)]) == 2
     assert "a results folder expected, found a file" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv", [["check", "{missing}"], ["plan", "{example}", "--param", "Range=abc"],
+                                  ["conf", "{example}", "--controls", "0.5 0.5"],
+                                  ["validate", "{missing}", "--problem", "{example}"]])
+def test_json_commands_print_one_json_object_even_when_they_fail(tmp_path, capsys, argv):
+    argv = [a.format(missing=tmp_path / "none.xml", example=EXAMPLE) for a in argv] + ["--json"]
+    code = main(argv)
+    out, err = capsys.readouterr()
+    data = json.loads(out)                               # exactly one object, nothing else on stdout
+    assert code == 2 and data["ok"] is False and data["exit_code"] == 2
+    assert data["error"] in err and err.startswith("error: ")
+
+
+def test_check_json_of_a_failing_problem_is_its_report_alone(tmp_path, capsys):
+    text = (EXAMPLE.read_text().replace('"models/', f'"{EXAMPLE.parent}/models/')
+            .replace('"../controls/', f'"{EXAMPLE.parent.parent}/controls/'))
+    start = text.index("<Goal>") + len("<Goal>")
+    bad = tmp_path / "p.xml"
+    bad.write_text(text[:start] + "0.5 0.5 0.25" + text[text.index("</Goal>"):])   # the bar in the wall
+    assert main(["check", str(bad), "--json"]) == 2
+    data = json.loads(capsys.readouterr().out)
+    assert data["ok"] is False and "exit_code" not in data and any("goal" in e for e in data["errors"])

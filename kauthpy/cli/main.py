@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import json
 import os
 import pkgutil
 import sys
@@ -36,6 +37,17 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
     print(f"warning: {message}", file=sys.stderr)
 
 
+def _json_error(args, code: int, message: str, file, line, element) -> None:
+    """With --json, a failed command still prints one JSON object on stdout (scripts read it)."""
+    if not getattr(args, "json", False) or getattr(args, "json_printed", False):
+        return
+    try:
+        print(json.dumps({"ok": False, "exit_code": code, "error": message, "file": file, "line": line,
+                          "element": element}, indent=2))
+    except (OSError, ValueError):      # stdout closed or gone: the stderr line is all there is
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 no solution / check failed, 2 bad input)."""
     parser = build_parser()
@@ -50,6 +62,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.verbose:
             raise
         print(f"error: {exc}", file=sys.stderr)
+        _json_error(args, exc.exit_code, str(exc), exc.file, exc.line, exc.element)
         return exc.exit_code
     except KeyboardInterrupt:
         word, code = stopped()
@@ -66,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
             raise
         where = f"{exc.filename}: " if exc.filename else ""
         print(f"error: {where}{exc.strerror or exc}", file=sys.stderr)
+        _json_error(args, 2, f"{where}{exc.strerror or exc}", exc.filename, None, None)
         return 2
     except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
         if args.verbose:

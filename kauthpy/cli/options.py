@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
 from pathlib import Path
@@ -22,6 +23,12 @@ def add_models(p: argparse.ArgumentParser) -> None:
     """--models DIR (repeatable): extra directories searched first for robots, obstacles and controls."""
     p.add_argument("--models", action="append", default=[], metavar="DIR", type=models_dir,
                    help="a models directory searched before the problem's own (repeatable)")
+
+
+def print_json(args, data) -> None:
+    """Print a command's --json result (and note it: a later error adds no second JSON object)."""
+    print(json.dumps(data, indent=2))
+    args.json_printed = True
 
 
 def add_json(p: argparse.ArgumentParser) -> None:

@@ -91,7 +91,7 @@ def run(args) -> int:
             print(f"resuming: kept {o.kept} finished run(s), {o.total - o.kept} to run", file=sys.stderr)
         for n in o.notes:
             print(f"warning: {n}", file=sys.stderr)
-        if not args.no_progress:
+        if not args.no_progress and sys.stderr.isatty():     # frames in a log file are noise
             bar = tqdm(total=o.total, initial=o.kept, unit="run", file=sys.stderr, dynamic_ncols=True,
                        smoothing=0.1)
 

@@ -10,10 +10,9 @@ A task file (<Task>): read; `kauthpy validate` replays it against its problem. E
 
 from __future__ import annotations
 
-import json
 import sys
 
-from ..options import add_json, add_models
+from ..options import add_json, add_models, print_json
 
 
 def add_arguments(p) -> None:
@@ -29,7 +28,7 @@ def run(args) -> int:
 
     report = check_file(args.file, tuple(args.models), tuple(args.actions))
     if args.json:
-        print(json.dumps(report.to_dict(), indent=2))
+        print_json(args, report.to_dict())
     else:
         for line in report.summary:
             print(line)

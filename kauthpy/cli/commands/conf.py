@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
 from ...fileio import not_regular, regular
-from ..options import add_json, add_models, not_an_input, output_file, parse_vector
+from ..options import add_json, add_models, not_an_input, output_file, parse_vector, print_json
 
 
 def add_arguments(p) -> None:
@@ -78,7 +77,7 @@ def run(args) -> int:
             atomic_write_bytes(picture, path_picture(world, [r["conf"] for r in results], title=problem.file.name),
                                force=args.force)
     if args.json:
-        print(json.dumps(results[0] if args.controls is not None else results, indent=2))
+        print_json(args, results[0] if args.controls is not None else results)
         return 0
     single = args.controls is not None
     for r in results:

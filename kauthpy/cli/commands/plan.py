@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import (add_json, add_models, add_seed, check_seconds,
-                       not_an_input, number, output_file, parse_params)
+from ..options import (add_json, add_models, add_seed, check_seconds, not_an_input, number, output_file,
+                       parse_params, print_json)
 
 
 def add_arguments(p) -> None:
@@ -66,7 +65,7 @@ def run(args) -> int:
         d = outcome.to_dict()
         d["output"] = str(out) if (out and outcome.solved) else None
         d["picture"] = str(picture) if picture is not None else None
-        print(json.dumps(d, indent=2))
+        print_json(args, d)
     else:
         print(f"planner:          {r.planner}")
         print(f"solved:           {'yes' if outcome.solved else 'no'} ({r.status.name.lower()})")

@@ -9,15 +9,14 @@ no refinable plan exists within the budgets, 2 on bad input.
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 from pathlib import Path
 
 from ...errors import KauthpyError
 from ...fileio import regular
-from ..options import (add_json, add_models, add_seed, check_seconds, integer,
-                       not_an_input, number, output_file, parse_params)
+from ..options import (add_json, add_models, add_seed, check_seconds, integer, not_an_input, number,
+                       output_file, parse_params, print_json)
 
 
 def add_arguments(p) -> None:
@@ -122,7 +121,7 @@ def run(args) -> int:
     if args.json:
         d = result.to_dict()
         d["output"] = written
-        print(json.dumps(d, indent=2))
+        print_json(args, d)
     else:
         if not quiet:
             print()

@@ -11,11 +11,10 @@ robots). A task file without a Conf is valid with a warning (a plan of no steps 
 
 from __future__ import annotations
 
-import json
 import sys
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import add_json, add_models
+from ..options import add_json, add_models, print_json
 
 
 class InvalidTaskError(NoSolutionError):
@@ -44,7 +43,7 @@ def run(args) -> int:
         misfit = KauthpyError(first.message if first.block is None else str(first), file=str(args.taskfile),
                               line=first.line)
     if args.json:
-        print(json.dumps(report.to_dict(), indent=2))
+        print_json(args, report.to_dict())
     elif misfit is None:
         for b in report.blocks:
             held = f" {', '.join(b.objects)}" if b.objects else ""
