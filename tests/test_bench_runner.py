@@ -119,6 +119,11 @@ def test_rerun_resumes_and_more_runs_extend(tmp_path):
     assert {k: v for k, v in after.items() if k in before} == before
     fresh = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=4)), tmp_path / "f", seed=3, runner=FakeRuns())
     assert runs_of(fresh.database) == after          # resuming gives what one uninterrupted run gives
+    fewer = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=1)), tmp_path / "o", runner=FakeRuns())
+    assert (fewer.kept, fewer.ran) == (3, 0) and runs_of(fewer.database) == after     # nothing deleted
+    with sqlite3.connect(fewer.database) as db:                                       # nor miscounted
+        assert db.execute("SELECT runcount FROM experiments").fetchall() == [(4,)]
+    assert "4 runs per planner" in (tmp_path / "o" / fewer.plan.experiments[0].log_name).read_text()
 
 
 def test_refuses_another_benchmarks_folder_and_keeps_its_runs(tmp_path):

@@ -241,9 +241,12 @@ class BenchmarkStore:
         """A resumed benchmark may ask for more (or fewer) runs, or name its logs anew."""
         for e in experiments:
             log = next((v for n, _, v in e.properties if n == "log_file"), None)
+            stored = self.db.execute(     # the runs a planner has already: a smaller --runs deletes none of them
+                "SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM runs r JOIN experiments x ON r.experimentid = x.id "
+                "WHERE x.experiment_index=? GROUP BY r.plannerid)", (e.index,)).fetchone()[0] or 0
+            count = max(int(e.run_count), int(stored))
             self.db.execute("UPDATE experiments SET runcount=?, log_file=? WHERE experiment_index=? AND "
-                            "(runcount!=? OR log_file IS NOT ?)",
-                            (int(e.run_count), log, e.index, int(e.run_count), log))
+                            "(runcount!=? OR log_file IS NOT ?)", (count, log, e.index, count, log))
         self.db.conn.commit()
 
     def seed(self) -> str:

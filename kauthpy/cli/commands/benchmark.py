@@ -115,8 +115,11 @@ def run(args) -> int:
         return code
     rep = build_report(out, outcome.database)
     print(summary_table(rep.summaries), end="")
+    held = sum(ps.runs for e in rep.summaries for ps in e.planners)
+    beyond = held - outcome.kept - outcome.ran
     print(f"stored {outcome.kept + outcome.ran} of {outcome.total} runs "
-          f"({outcome.kept} kept, {outcome.ran} new) in {outcome.database}")
+          f"({outcome.kept} kept, {outcome.ran} new) in {outcome.database}"
+          + (f"; it holds {held} in all (the {beyond} beyond the runs asked for now are kept)" if beyond > 0 else ""))
     print(f"log(s): {', '.join(str(p) for p in outcome.logs)}")
     print(f"report: {rep.html}")
     return 0
