@@ -133,6 +133,10 @@ def test_refuses_another_benchmarks_folder_and_keeps_its_runs(tmp_path):
     with pytest.raises(StoreError, match="holds the database of another benchmark") as info:
         run_benchmark(other, tmp_path / "o", seed=1, runner=FakeRuns())
     assert "bench.db" in str(info.value) and "9 runs" in str(info.value)
+    assert "has runs of geometric_RRTC[Range=0.05]" in str(info.value)          # says what differs
+    slower = plan_benchmark(bench_file(tmp_path), max_time=9)
+    with pytest.raises(StoreError, match="experiment 1.s maxTime was 2.0, is now 9.0"):
+        run_benchmark(slower, tmp_path / "o", runner=FakeRuns())
     with pytest.raises(StoreError, match="--seed 1"):
         run_benchmark(plan_benchmark(bench_file(tmp_path)), tmp_path / "o", seed=2, runner=FakeRuns())
     assert digest(a.database) == before

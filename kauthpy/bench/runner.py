@@ -85,6 +85,12 @@ def _setup_text(plan: BenchmarkPlan, e: Experiment, seed: int) -> str:
     return "\n".join(lines) + "\n"
 
 
+def wanted_settings(plan: BenchmarkPlan) -> list[dict]:
+    """The plan's experiments as store.stored_settings reads them back (to say what differs)."""
+    return [{"name": e.spec.name, "max_time": float(e.spec.max_time), "max_mem": float(e.spec.max_mem),
+             "resolution": plan.resolution, "planners": sorted(c.name for c in e.configs)} for e in plan.experiments]
+
+
 def experiment_inits(plan: BenchmarkPlan, seed: int) -> list[ExperimentInit]:
     """The database's description of every experiment."""
     host = socket.gethostname().split()[0] if socket.gethostname().split() else "localhost"
@@ -245,7 +251,7 @@ def _sigint_deferred():
 
 def prepare(plan: BenchmarkPlan, out_dir: Path, seed: int | None) -> tuple[BenchmarkStore, int, int]:
     """Open or create the database of a plan in `out_dir`; (store, base seed, runs kept)."""
-    existing = find_database(out_dir, plan.digest) if out_dir.is_dir() else None
+    existing = find_database(out_dir, plan.digest, wanted_settings(plan)) if out_dir.is_dir() else None
     if existing is not None:
         stored = int(describe(existing)["seed"])
         if seed is not None and int(seed) != stored:
@@ -345,7 +351,7 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
     console_dir = None
     if save_console if save_console is not None else any(e.spec.save_console_output for e in plan.experiments):
         console_dir = str((out_dir / CONSOLE_DIR).resolve())
-    existing = find_database(out_dir, plan.digest) if out_dir.is_dir() else None  # refuse early
+    existing = find_database(out_dir, plan.digest, wanted_settings(plan)) if out_dir.is_dir() else None  # refuse early
     _refuse_overwriting_inputs(plan, out_dir)
     zygote = client = None
     if scheduler is None and existing is None:      # load before creating anything

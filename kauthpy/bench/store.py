@@ -100,8 +100,46 @@ def describe(path: Path) -> dict | None:
     return {"digest": {r[0] for r in rows}, "file": rows[0][1], "seed": rows[0][2], "runs": runs}
 
 
-def find_database(folder: Path, digest: str) -> Path | None:
-    """This benchmark's database in `folder`, None if there is none; StoreError for another one."""
+def stored_settings(path: Path) -> list[dict]:
+    """Each experiment's name, limits, resolution and planner names as a kauthpy database holds them."""
+    conn = _readonly(path)
+    try:
+        rows = conn.execute("SELECT id, name, timelimit, memorylimit, resolution FROM experiments "
+                            "ORDER BY experiment_index").fetchall()
+        out = []
+        for eid, name, time_limit, memory, resolution in rows:
+            planners = [r[0] for r in conn.execute("SELECT DISTINCT p.name FROM runs r JOIN plannerConfigs p "
+                                                    "ON r.plannerid = p.id WHERE r.experimentid=?", (eid,))]
+            out.append({"name": name, "max_time": time_limit, "max_mem": memory, "resolution": resolution,
+                        "planners": sorted(planners)})
+        return out
+    except sqlite3.Error:
+        return []
+    finally:
+        conn.close()
+
+
+def _difference(path: Path, wanted: list[dict] | None) -> str:
+    """What differs between a database's stored settings and the wanted ones, as a clause, or ''."""
+    if not wanted:
+        return ""
+    have = stored_settings(path)
+    if len(have) != len(wanted):
+        return f"; it holds {len(have)} experiment(s), this benchmark has {len(wanted)}"
+    words = {"name": "name", "max_time": "maxTime", "max_mem": "maxMem", "resolution": "edge resolution"}
+    for k, (h, w) in enumerate(zip(have, wanted)):
+        for key, word in words.items():
+            if h[key] != w[key]:
+                return f"; experiment {k + 1}'s {word} was {h[key]!r}, is now {w[key]!r}"
+        extra = sorted(set(h["planners"]) - set(w["planners"]))
+        if extra:
+            return f"; experiment {k + 1} has runs of {', '.join(extra)}, which this benchmark does not plan"
+    return "; the problem files, models or planner settings changed"
+
+
+def find_database(folder: Path, digest: str, wanted: list[dict] | None = None) -> Path | None:
+    """This benchmark's database in `folder`, None if there is none; StoreError for another one
+    (saying how it differs from `wanted`, this benchmark's settings as stored_settings gives them)."""
     mine = None
     for db in sorted(folder.glob("*.db")):
         info = describe(db)
@@ -110,8 +148,8 @@ def find_database(folder: Path, digest: str) -> Path | None:
                              "use another -o folder (nothing was changed)")
         if info["digest"] != {digest}:
             raise StoreError(f"{folder} holds the database of another benchmark ({db.name}: "
-                             f"{info['runs']} runs of {info['file']}); use another -o folder "
-                             "(nothing was changed)")
+                             f"{info['runs']} runs of {info['file']}{_difference(db, wanted)}); use another -o "
+                             "folder (nothing was changed)")
         if mine is not None:
             raise StoreError(f"{folder} holds two databases of this benchmark ({mine.name}, {db.name}); "
                              "keep one (nothing was changed)")
