@@ -352,3 +352,9 @@ def test_check_json_of_a_failing_problem_is_its_report_alone(tmp_path, capsys):
     assert main(["check", str(bad), "--json"]) == 2
     data = json.loads(capsys.readouterr().out)
     assert data["ok"] is False and "exit_code" not in data and any("goal" in e for e in data["errors"])
+
+
+def test_benchmark_report_refuses_options_it_would_ignore(tmp_path, capsys):
+    assert main(["benchmark", "report", str(tmp_path), "-o", str(tmp_path / "elsewhere"), "--seed", "3"]) == 2
+    assert "-o, --seed: not options of 'benchmark report DIR'" in capsys.readouterr().err
+    assert not (tmp_path / "elsewhere").exists()

@@ -43,6 +43,14 @@ def _report(args) -> int:
 
     if not args.folder:
         raise KauthpyError("usage: kauthpy benchmark report DIR")
+    given = [name for name, used in (("-o", args.output), ("--seed", args.seed is not None),
+                                     ("--jobs", args.jobs != 1), ("--scheduler", args.scheduler),
+                                     ("--runs", args.runs is not None), ("--max-time", args.max_time is not None),
+                                     ("--resolution", args.resolution != "default"), ("--models", args.models))
+             if used]
+    if given:
+        raise KauthpyError(f"{', '.join(given)}: {'not an option' if len(given) == 1 else 'not options'} of "
+                           "'benchmark report DIR', which rebuilds the report of DIR from its database, in DIR")
     rep = build_report(Path(args.folder))
     print(summary_table(rep.summaries), end="")
     print(f"report: {rep.html}")
