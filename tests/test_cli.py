@@ -358,3 +358,10 @@ def test_benchmark_report_refuses_options_it_would_ignore(tmp_path, capsys):
     assert main(["benchmark", "report", str(tmp_path), "-o", str(tmp_path / "elsewhere"), "--seed", "3"]) == 2
     assert "-o, --seed: not options of 'benchmark report DIR'" in capsys.readouterr().err
     assert not (tmp_path / "elsewhere").exists()
+
+
+@pytest.mark.parametrize("command", ["check", "solve"])
+def test_a_missing_actions_folder_is_refused_before_any_work(tmp_path, capsys, command):
+    with pytest.raises(SystemExit) as info:
+        main([command, str(ROOT / "tampconfigs" / "bartender.xml"), "--actions", str(tmp_path / "none")])
+    assert info.value.code == 2 and "argument --actions: not a directory" in capsys.readouterr().err

@@ -13,10 +13,16 @@ from ..formats.xmlio import decimal, nonfinite_word
 
 
 def models_dir(text: str) -> str:
-    """A --models value: an existing directory (argparse type)."""
+    """A --models or --actions value: an existing directory (argparse type)."""
     if not Path(text).is_dir():
         raise argparse.ArgumentTypeError(f"not a directory: {text!r}")
     return text
+
+
+def add_actions(p: argparse.ArgumentParser) -> None:
+    """--actions DIR (repeatable): action plugin folders searched before actions/ beside the tampconfig."""
+    p.add_argument("--actions", action="append", default=[], metavar="DIR", type=models_dir,
+                   help="a folder of action plugins, searched before actions/ beside the tampconfig (repeatable)")
 
 
 def add_models(p: argparse.ArgumentParser) -> None:

@@ -12,13 +12,12 @@ from __future__ import annotations
 
 import sys
 
-from ..options import add_json, add_models, print_json
+from ..options import add_actions, add_json, add_models, print_json
 
 
 def add_arguments(p) -> None:
     p.add_argument("file", help="Kautham problem file, tampconfig, benchmark file or task file (.xml)")
-    p.add_argument("--actions", action="append", default=[], metavar="DIR",
-                   help="a folder of action plugins, searched before actions/ beside a tampconfig (repeatable)")
+    add_actions(p)
     add_models(p)
     add_json(p)
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ...errors import KauthpyError
 from ...fileio import regular
-from ..options import (add_json, add_models, add_seed, check_seconds, integer, not_an_input, number,
+from ..options import (add_actions, add_json, add_models, add_seed, check_seconds, integer, not_an_input, number,
                        output_file, parse_params, print_json)
 
 
@@ -27,8 +27,7 @@ def add_arguments(p) -> None:
     p.add_argument("--planner", default=None, metavar="NAME",
                    help="task planner: fast-downward, fast-downward-opt, kauthpy-gbfs, kauthpy-astar, "
                         "kauthpy-bfs, kairos (default: the first installed one that fits the PDDL)")
-    p.add_argument("--actions", action="append", default=[], metavar="DIR",
-                   help="a folder of action plugins, searched before actions/ beside the tampconfig (repeatable)")
+    add_actions(p)
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help='motion-planner parameter override for every motion query, e.g. '
                         '--param "_Simplify Solution=1" (repeatable)')
