@@ -31,7 +31,8 @@ class PlanOutcome:
 
     def to_dict(self) -> dict:
         d = self.result.to_dict()
-        d["validated"] = not self.failures
+        found = self.result.path is not None and len(self.result.path) > 0
+        d["validated"] = (not self.failures) if found else None      # nothing to re-validate without a path
         d["validation_failures"] = [{"index": f.index, "t": f.t, "reason": f.reason}
                                     for f in self.failures]
         d["solved"] = self.solved

@@ -365,3 +365,12 @@ def test_a_missing_actions_folder_is_refused_before_any_work(tmp_path, capsys, c
     with pytest.raises(SystemExit) as info:
         main([command, str(ROOT / "tampconfigs" / "bartender.xml"), "--actions", str(tmp_path / "none")])
     assert info.value.code == 2 and "argument --actions: not a directory" in capsys.readouterr().err
+
+
+def test_plan_json_reports_the_time_limit_it_had_and_no_verdict_without_a_path(capsys):
+    main(["plan", str(EXAMPLE), "--seed", "3", "--time", "0.000001", "--json"])
+    d = json.loads(capsys.readouterr().out)
+    assert d["params"]["_Max Planning Time"] == 1e-6 and d["solved"] is False and d["validated"] is None
+    assert main(["plan", str(EXAMPLE), "--seed", "3", "--time", "2", "--param", "_Max Planning Time=3", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["params"]["_Max Planning Time"] == 2.0 and d["validated"] is True

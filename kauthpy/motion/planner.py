@@ -138,6 +138,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     if not 0 < limit <= MAX_TIME:
         raise PlannerError(f"time limit must be a positive number of seconds up to {MAX_TIME:g}, got "
                            f"{limit if time_limit is None else time_limit!r}")
+    p = {**p, "_Max Planning Time": limit}          # the result reports the limit this run had
     if box_sampling not in ("refuse", "allow"):
         raise PlannerError(f"box_sampling must be 'refuse' or 'allow', got {box_sampling!r}")
     if backend not in BACKENDS:
