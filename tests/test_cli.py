@@ -374,3 +374,10 @@ def test_plan_json_reports_the_time_limit_it_had_and_no_verdict_without_a_path(c
     assert main(["plan", str(EXAMPLE), "--seed", "3", "--time", "2", "--param", "_Max Planning Time=3", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["params"]["_Max Planning Time"] == 2.0 and d["validated"] is True
+
+
+@pytest.mark.parametrize("command", [["plan", "{p}", "--seed", "1"], ["conf", "{p}", "--controls", "0.2 0.5 0.25"]])
+def test_a_picture_not_named_png_is_refused_before_any_work(tmp_path, capsys, command):
+    argv = [a.format(p=EXAMPLE) for a in command] + ["--picture", str(tmp_path / "scene.jpg")]
+    assert main(argv) == 2
+    assert "written as PNG" in capsys.readouterr().err and not list(tmp_path.iterdir())

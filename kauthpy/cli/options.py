@@ -89,6 +89,14 @@ def not_an_input(out: Path | None, inputs, what: str = "the problem") -> None:
             continue
 
 
+def picture_file(path: str | None, force: bool, inputs=()) -> Path | None:
+    """The --picture file: an output_file whose name ends in .png (the pictures are PNG)."""
+    out = output_file(path, force, inputs)
+    if out is not None and out.suffix.lower() != ".png":
+        raise KauthpyError(f"--picture {path}: pictures are written as PNG; give a name ending in .png")
+    return out
+
+
 def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
     """The -o file, checked before any work: not a directory, its directory there, not there yet unless
     force, and none of the command's `inputs` (even with force)."""

@@ -222,7 +222,7 @@ class ExternalPlanner(TaskPlanner):
                               meaning, metrics={"planner_time": res.elapsed})
         what = {TaskStatus.UNSOLVABLE_PROVEN: "the goal cannot be reached (proved)",
                 TaskStatus.UNSOLVABLE_INCOMPLETELY: "found no plan and gave up (incomplete search)",
-                TaskStatus.TIMEOUT: f"reached its time limit of {time_limit:g} s",
+                TaskStatus.TIMEOUT: f"reached its time limit of {time_limit:.3g} s",
                 TaskStatus.MEMOUT: "ran out of memory",
                 TaskStatus.UNSUPPORTED: "does not support this task",
                 TaskStatus.INTERNAL_ERROR: "failed"}[status]

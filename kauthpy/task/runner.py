@@ -230,7 +230,7 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
         log = stdout + ("\n" + stderr if stderr.strip() else "")
         if timed_out:
             raise PlannerTimeoutError(
-                f"task planner {planner} gave no answer within {time_limit:g} s; it and its child "
+                f"task planner {planner} gave no answer within {time_limit:.3g} s; it and its child "
                 f"processes were killed", planner=planner, log=log, pgid=pgid)
         code = proc.returncode
         if code < 0 or (ok_codes is not None and code not in ok_codes):

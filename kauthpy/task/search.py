@@ -256,7 +256,7 @@ class KauthpySearch(TaskPlanner):
             else:
                 ops, expanded = ALGORITHMS[self.algorithm](task, timer, relaxed)
         except PlannerTimeoutError:
-            msg = f"task planner {self.name} found no plan within {time_limit:g} s"
+            msg = f"task planner {self.name} found no plan within {time_limit:.3g} s"
             return failed(S.TIMEOUT, self.name, msg, start,
                           error=PlannerTimeoutError(msg, planner=self.name))
         except MemoryError:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ...errors import KauthpyError
 from ...fileio import not_regular, regular
-from ..options import add_json, add_models, not_an_input, output_file, parse_vector, print_json
+from ..options import add_json, add_models, not_an_input, parse_vector, picture_file, print_json
 
 
 def add_arguments(p) -> None:
@@ -51,7 +51,7 @@ def run(args) -> int:
     from ...model.problem import load_problem
 
     inputs = tuple(f for f in (args.problem, args.controls_file, args.control_file) if f)
-    picture = output_file(args.picture, args.force, inputs)
+    picture = picture_file(args.picture, args.force, inputs)
     problem = load_problem(args.problem, tuple(args.models))
     if args.control_file:
         problem.set_robot_controls(args.control_file)

@@ -6,7 +6,7 @@ import sys
 
 from ...errors import KauthpyError, NoSolutionError
 from ..options import (add_json, add_models, add_seed, check_seconds, not_an_input, number, output_file,
-                       parse_params, print_json)
+                       parse_params, picture_file, print_json)
 
 
 def add_arguments(p) -> None:
@@ -42,7 +42,7 @@ def run(args) -> int:
     from ...planning import plan
 
     out = output_file(args.output, args.force, (args.problem,))
-    picture = output_file(args.picture, args.force, (args.problem,))
+    picture = picture_file(args.picture, args.force, (args.problem,))
     if out is not None and picture is not None and out.absolute() == picture.absolute():
         raise KauthpyError(f"-o and --picture name the same file {out}")
     check_seconds(args.time, "--time")
