@@ -381,3 +381,10 @@ def test_a_picture_not_named_png_is_refused_before_any_work(tmp_path, capsys, co
     argv = [a.format(p=EXAMPLE) for a in command] + ["--picture", str(tmp_path / "scene.jpg")]
     assert main(argv) == 2
     assert "written as PNG" in capsys.readouterr().err and not list(tmp_path.iterdir())
+
+
+def test_a_param_given_twice_warns_and_the_last_counts(capsys):
+    assert main(["plan", str(EXAMPLE), "--seed", "1", "--param", "Range=0.5", "--param", "Range=0.2", "--json"]) == 0
+    out, err = capsys.readouterr()
+    assert "warning: --param Range is given twice (Range=0.5, then 0.2); the last counts" in err
+    assert json.loads(out)["params"]["Range"] == 0.2

@@ -6,6 +6,7 @@ import argparse
 import json
 import os
 import re
+import warnings
 from pathlib import Path
 
 from ..errors import KauthpyError
@@ -149,7 +150,12 @@ def parse_params(items: list[str]) -> dict[str, str]:
         if "=" not in item:
             raise KauthpyError(f"--param expects KEY=VALUE (e.g. \"Range=0.1\"), found {item!r}")
         key, value = item.rsplit("=", 1)
-        out[key.strip()] = value.strip()
+        key = key.strip()
+        same = next((k for k in out if k.lstrip("_") == key.lstrip("_")), None)
+        if same is not None:
+            warnings.warn(f"--param {key} is given twice ({same}={out.pop(same)}, then {value.strip()}); the last counts",
+                          stacklevel=2)
+        out[key] = value.strip()
     return out
 
 
