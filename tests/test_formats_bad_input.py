@@ -136,6 +136,15 @@ def test_what_kautham_reads_once_but_the_file_gives_twice_is_warned(tmp_path):
     assert p.robots[0].limits[0].tolist() == [0.0, 2.0] and dict((k, v) for k, v, _ in p.planner.params)["Range"] == "0.2"
 
 
+@pytest.mark.parametrize("spaced", ["<Init> 0.5 0.5</Init>", "<Init>0.5\t0.5</Init>", "<Init>0.5\n0.5</Init>"])
+def test_query_text_kautham_cannot_split_is_read_with_a_warning(tmp_path, spaced):
+    assert "<Init>0.5 0.5</Init>" in PROBLEM
+    files = scene(tmp_path, "problem", "<Init>0.5 0.5</Init>", spaced)
+    p = load_problem(files["problem"])
+    assert p.init.tolist() == [0.5, 0.5]
+    assert any("<Init> has blanks around its numbers or tabs or line breaks" in w for w in p.warnings)
+
+
 def test_a_second_controls_or_planner_name_is_warned_and_ignored(tmp_path):
     files = scene(tmp_path)
     text = (PROBLEM.replace('  <Controls robot="arm.cntr"/>\n', '  <Controls robot="arm.cntr"/>\n  <Controls robot="x.cntr"/>\n')

@@ -213,6 +213,11 @@ def parse_problem(path: str | Path) -> ProblemSpec:
         raise FormatError("missing <Queries><Query> (Kautham: 'Error when creating CSpace')",
                           file=file, line=planner_el.sourceline, element="Planner")
     query = _query(qs[0], file)
+    for c in children(qs[0]):
+        text = c.text or ""
+        if c.tag in ("Init", "Goal") and text.strip() and (text != text.strip(" ") or any(ch in text for ch in "\t\r\n")):
+            notes.append(f"{file}:{c.sourceline}: <{c.tag}> has blanks around its numbers or tabs or line breaks "
+                         "between them; Kautham splits this text on spaces and cannot read it (kauthpy does)")
     if len(qs) > 1:
         notes.append(f"{file}:{qs[1].sourceline}: only the first <Query> is planned, as in Kautham; "
                      f"{len(qs) - 1} more ignored")
