@@ -124,7 +124,9 @@ def test_conf_with_a_non_number_names_its_line(tmp_path):
     ("<Transit><Conf>1_000</Conf></Transit>", 3, "'1_000'"),
     ("<Transit><Conf>0x10</Conf></Transit>", 3, "'0x10'"),
     ("<Transit><Conf>  </Conf></Transit>", 3, "empty"),
-    ("<Transit>\n<Conf>1 2</Conf>\n<Conf>1 2 3</Conf></Transit>", 5, "first <Conf>"),
+    ("<Transit>\n<Conf>1 2</Conf>\n<Conf>1 2 3</Conf></Transit>", 5, "the other <Conf> of this <Transit> has 2"),
+    ("<Transit>\n<Conf>1 2</Conf>\n<Conf>1 2 3</Conf>\n<Conf>1 2 3</Conf></Transit>", 4,
+     "<Conf> has 2 numbers, 2 other <Conf> rows of this <Transit> have 3"),          # the odd row is blamed
     ("<Transit><Pose>1</Pose></Transit>", 3, "<Pose>"),
     ("<Transit><Conf>1 <b>2</b></Conf></Transit>", 3, "<b>"),
     ("<Tranist><Conf>1</Conf></Tranist>", 3, "<Tranist>"),

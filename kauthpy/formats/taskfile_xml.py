@@ -229,15 +229,19 @@ def _parse_segment(el, file: str) -> Segment:
             raise _err(f"object '{twice}' is carried twice", file, el)
     if kind != "Transit":
         robot, link = _int_attr(el, "robot", file), _int_attr(el, "link", file)
-    rows = []
+    rows, confs = [], []
     for c in children(el):
         if c.tag != "Conf":
             raise _err(f"unexpected element <{tag(c)}> in <{kind}> (expected <Conf>)", file, c)
-        row = _parse_conf(c, file)
-        if rows and len(row) != len(rows[0]):
-            raise _err(f"<Conf> has {len(row)} numbers, the first <Conf> of this <{kind}> has "
-                       f"{len(rows[0])}", file, c)
-        rows.append(row)
+        rows.append(_parse_conf(c, file))
+        confs.append(c)
+    widths = [len(r) for r in rows]
+    if len(set(widths)) > 1:                 # blame the rows of a width the block's others lack
+        usual = max(set(widths), key=lambda w: (widths.count(w), -widths.index(w)))
+        k = next(i for i, w in enumerate(widths) if w != usual)
+        n = widths.count(usual)
+        others = f"the other <Conf> of this <{kind}> has" if n == 1 else f"{n} other <Conf> rows of this <{kind}> have"
+        raise _err(f"<Conf> has {widths[k]} numbers, {others} {usual}", file, confs[k])
     return Segment(kind, tuple(rows), objects, robot, link, el.sourceline)
 
 
