@@ -313,3 +313,10 @@ def test_a_log_that_would_replace_an_input_is_refused_and_nothing_is_changed(tmp
         run_benchmark(plan_benchmark(bench), scene, seed=1, runner=FakeRuns())
     assert (scene / "bar_planar.cntr").read_bytes() == before
     assert not (scene / ".kauthpy-benchmark.lock").exists() and not list(scene.glob("*.db"))
+
+
+def test_console_files_are_numbered_as_the_plots_are(tmp_path):
+    plan = plan_benchmark(bench_file(tmp_path, runs=2, ranges="0.1 0.2"))
+    out = run_benchmark(plan, tmp_path / "o", seed=1, runner=FakeRuns(), save_console=True)
+    names = sorted(p.name for p in (tmp_path / "o" / "console").iterdir())
+    assert names == ["e1_c1_r0.txt", "e1_c1_r1.txt", "e1_c2_r0.txt", "e1_c2_r1.txt"] and out.ran == 4

@@ -207,7 +207,7 @@ class _Forker:
                 console = None
                 if self.console_dir:
                     console = os.path.join(self.console_dir,
-                                           f"e{job.experiment}_c{job.config}_r{job.run}.txt")
+                                           f"e{job.experiment + 1}_c{job.config + 1}_r{job.run}.txt")
                 _run_in_child(self.runner, self.ctx, job, results, console)
             finally:
                 os._exit(0)
