@@ -21,7 +21,7 @@ class Kautham:
         self.problem = None
         self.world = None
         self.planner: str | None = None
-        self.params: dict[str, str] = {}
+        self.params: dict[str, str] = {}       # set_planner_parameter's values, over the planner's own
         self.outcome = None
 
     # -- problem lifecycle -------------------------------------------------------------------
@@ -29,7 +29,6 @@ class Kautham:
         """Load a problem file and build its collision world (kauthamshell::openProblem)."""
         from .collision.pybullet_world import PybulletWorld
         from .model.problem import load_problem
-        from .planning import planner_params
 
         if not isinstance(path, (str, Path)):
             raise KauthpyError(f"open_problem: a problem file path expected, found {path!r}")
@@ -40,7 +39,7 @@ class Kautham:
         self.problem = load_problem(path, tuple(models))
         self.world = PybulletWorld(self.problem)
         self.planner = self.problem.planner.name
-        self.params = planner_params(self.problem)
+        self.params = {}
         return self.problem
 
     @property
@@ -122,7 +121,7 @@ class Kautham:
 
     # -- planner ----------------------------------------------------------------------------
     def set_planner(self, name: str) -> None:
-        """Choose a planner by its Kautham name, with its default parameters."""
+        """Choose a planner by its Kautham name: its parameters are the file's for the file's planner, else defaults."""
         from .motion.registry import get_planner
 
         if not isinstance(name, str):
@@ -149,9 +148,8 @@ class Kautham:
         if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, (int, float))
                                        or not 0 < time_limit <= MAX_TIME):
             raise KauthpyError(f"solve: time_limit must be seconds in (0, {MAX_TIME:g}], found {time_limit!r}")
-        same = self.planner == p.planner.name
-        self.outcome = plan(p, planner=None if same else self.planner,
-                            params=self.params if not same else None, time_limit=time_limit,
+        # plan() starts from the file's parameters for the file's planner, from defaults for another
+        self.outcome = plan(p, planner=self.planner, params=dict(self.params) or None, time_limit=time_limit,
                             seed=seed, world=self.world, init_controls=p.init, goal_controls=p.goal)
         return self.outcome.solved
 

@@ -115,3 +115,16 @@ def test_calls_before_open_and_bad_paths(tmp_path):
     k.open_problem(EXAMPLE, models=str(EXAMPLE.parent / "models"))     # one folder given as a string
     assert k.problem_opened and os.getcwd() == here
     k.close_problem()
+
+
+def test_a_planner_parameter_set_for_the_files_own_planner_is_used(k):
+    """The README's sequence: set_planner to the file's planner, then a parameter; the run uses it."""
+    k.set_query([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])
+    k.set_planner("omplRRTConnect")
+    k.set_planner_parameter("Range", 5.0)
+    assert k.solve(seed=3)
+    coarse = k.get_path()
+    assert k.outcome.result.params["Range"] == 5.0
+    k.set_planner_parameter("Range", 0.01)
+    assert k.solve(seed=3) and k.outcome.result.params["Range"] == 0.01
+    assert not np.array_equal(coarse, k.get_path())
