@@ -208,3 +208,39 @@ def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tm
     kept[0].write_bytes(kept[0].read_bytes()[:40])                 # a truncated file
     with PybulletWorld(problem, cache_dir=tmp_path) as damaged:
         assert [damaged.is_valid(r) for r in rows] == want and calls == [1]
+
+
+@pytest.mark.parametrize("damage", ["empty", "garbage", "truncated", "old"])
+def test_a_damaged_hull_cache_file_is_computed_again_not_trusted(tmp_path, damage):
+    """An emptied link file once meant 'this link has no pieces': the robot lost its geometry and a
+    path through the wall came out 'solved'. A file that is not whole is computed again."""
+    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
+    problem = load_problem(tmp_path / "p.xml")
+    rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
+    with PybulletWorld(problem, cache_dir=tmp_path) as world:
+        want = [world.is_valid(r) for r in rows]
+    assert set(want) == {True, False}
+    for f in tmp_path.glob("*.obj"):
+        text = f.read_text()
+        f.write_text({"empty": "", "garbage": "v a b c\n", "truncated": text[: len(text) // 2],
+                      "old": "\n".join(line for line in text.splitlines() if not line.startswith("#")) + "\n"}[damage])
+    with PybulletWorld(problem, cache_dir=tmp_path) as again:
+        assert [again.is_valid(r) for r in rows] == want
+
+
+def test_a_cache_entry_that_cannot_be_written_is_named(tmp_path):
+    from kauthpy.collision.hulls import HullCache
+    from kauthpy.errors import ModelError
+
+    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
+    problem = load_problem(tmp_path / "p.xml")
+    link = problem.robots[0].model.links[1]
+    cache = HullCache(tmp_path / "cache")
+    path = cache.link_obj(link)
+    path.unlink()
+    path.mkdir()                                             # a folder where the file goes
+    with pytest.raises(ModelError, match="cannot write the collision cache file .*link-") as info:
+        cache.link_obj(link)
+    assert ".tmp" not in str(info.value) and not list((tmp_path / "cache").glob("*.tmp"))

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import hashlib
 import os
+import shutil
 import tempfile
 import warnings
 import zipfile
@@ -21,7 +23,7 @@ from ..geometry.meshes import load_mesh, primitive_mesh
 from ..model.robot import Geometry, Link
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
-CACHE_VERSION = "3"         # bump when the way pieces are computed changes
+CACHE_VERSION = "4"         # bump when the way pieces are computed or kept changes
 TOLERANCE = 5e-4            # metres a convex piece may lose when simplified (the world adds them back)
 SIMPLIFY_MIN = 64           # pieces with more hull vertices than this are simplified
 _DEVIATION = "# kauthpy deviation "   # first line of a link's .obj: how much its pieces were simplified
@@ -85,8 +87,9 @@ class HullCache:
             probe = self.dir / f".probe-{os.getpid()}"
             probe.write_text("")
             probe.unlink()
-        except OSError:
+        except OSError:                     # no usable cache: a folder of this process's own, removed at exit
             self.dir = Path(tempfile.mkdtemp(prefix="kauthpy-collision-"))
+            atexit.register(shutil.rmtree, self.dir, True)
 
     def link_obj(self, link: Link, exact: bool = False) -> Path | None:
         """The .obj file of a link's convex pieces (computed on first use), or None if it has none.
@@ -95,8 +98,9 @@ class HullCache:
         """
         tolerance = 0.0 if exact else self.tolerance
         path = self.dir / f"link-{self._key(link, tolerance)}.obj"
-        if path.is_file():
-            return path if path.stat().st_size else None
+        kept = _kept_pieces(path)
+        if kept is not None:                # a whole file written by _write_obj (or computed anew)
+            return path if kept else None
         pieces = self._compute(link)
         deviation = 0.0
         if tolerance > 0:
@@ -114,8 +118,9 @@ class HullCache:
         d = self._deviation.get(path)
         if d is None:
             with open(path) as fh:
-                first = fh.readline()
-            d = self._deviation[path] = float(first[len(_DEVIATION):]) if first.startswith(_DEVIATION) else 0.0
+                head = [fh.readline(), fh.readline()]
+            line = next((h for h in head if h.startswith(_DEVIATION)), None)
+            d = self._deviation[path] = float(line[len(_DEVIATION):]) if line else 0.0
         return d
 
     def pieces(self, link: Link, exact: bool = False) -> list[Piece]:
@@ -135,7 +140,7 @@ class HullCache:
             h.update(np.ascontiguousarray(v, dtype=np.float64).tobytes())
             h.update(np.ascontiguousarray(f, dtype=np.int64).tobytes())
         path = self.dir / f"{tag}-{h.hexdigest()[:24]}.obj"
-        if not path.is_file():
+        if _kept_pieces(path) is None:
             _write_obj(path, pieces)
         return path
 
@@ -390,16 +395,48 @@ def _read_solids(path: Path):
     return solids, rest, False
 
 
+_PIECES = "# kauthpy collision pieces "   # first line of every .obj kept: how many pieces follow
+_END = b"# end\n"                           # last line: the file is whole
+
+
+def _kept_pieces(path: Path) -> int | None:
+    """How many pieces a cached .obj holds, or None when it is missing, not a file or not whole
+    (empty, truncated, garbled, of an older kauthpy): then it is computed and written again."""
+    try:
+        if not path.is_file():
+            return None
+        data = path.read_bytes()
+    except OSError:
+        return None
+    head = data.split(b"\n", 1)[0].decode("ascii", "replace")
+    if not head.startswith(_PIECES) or not data.endswith(_END):
+        return None
+    try:
+        count = int(head[len(_PIECES):])
+    except ValueError:
+        return None
+    return count if data.count(b"\no ") == count else None
+
+
 def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> None:
-    lines, base = ([header] if header else []), 1
+    lines, base = [f"{_PIECES}{len(pieces)}"] + ([header] if header else []), 1
     for k, (v, f) in enumerate(pieces):
         lines.append(f"o piece{k}")
         lines.extend(f"v {x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, float).tolist())
         lines.extend(f"f {a + base} {b + base} {c + base}" for a, b, c in np.asarray(f, int).tolist())
         base += len(v)
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    tmp.write_text("\n".join(lines) + "\n" if lines else "")
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w") as fh:
+            fh.write("\n".join(lines) + "\n" + _END.decode())
+            fh.flush()
+            os.fsync(fh.fileno())           # a crash never leaves a renamed but empty file
+        os.replace(tmp, path)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise ModelError(f"cannot write the collision cache file {path}: {exc.strerror or exc}; free some space, "
+                         "remove what is in the way, or set KAUTHPY_CACHE to another folder") from None
 
 
 def _read_obj(path: Path) -> list[Piece]:
