@@ -16,7 +16,6 @@ import contextlib
 import fcntl
 import os
 import platform
-import signal
 import socket
 import subprocess
 import threading
@@ -27,6 +26,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import KauthpyError
+from ..interrupts import held
 from .layout import CONSOLE_DIR, LOCK_NAME
 from .plan import (SEED_RULE, BenchmarkPlan, Experiment, Job, PlannerConfig, derive_seed, jobs_of,  # noqa: F401
                    plan_benchmark, value_text)
@@ -233,22 +233,6 @@ class BenchmarkOutcome:
     logs: list[Path] = field(default_factory=list)
 
 
-@contextlib.contextmanager
-def _sigint_deferred():
-    """Hold Ctrl-C while a run is being committed (main thread only), then deliver it."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    hit = []
-    old = signal.signal(signal.SIGINT, lambda *a: hit.append(a))
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, old)
-        if hit:
-            raise KeyboardInterrupt
-
-
 def prepare(plan: BenchmarkPlan, out_dir: Path, seed: int | None) -> tuple[BenchmarkStore, int, int]:
     """Open or create the database of a plan in `out_dir`; (store, base seed, runs kept)."""
     existing = find_database(out_dir, plan.digest, wanted_settings(plan)) if out_dir.is_dir() else None
@@ -402,7 +386,7 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
             raise rebuild_error(err)
         cfg = plan.experiments[job.experiment].configs[job.config]
         now = time.monotonic()
-        with _sigint_deferred():
+        with held():                  # a run is committed whole, or not at all
             store.add_run(job.experiment, cfg.name, values, now - last.get(job.experiment, t_start))
         last[job.experiment] = now
         outcome.ran += 1

@@ -13,14 +13,17 @@ import zipfile
 from pathlib import Path
 
 import numpy as np
-import trimesh
 from scipy.spatial import ConvexHull, QhullError
 
 from ..errors import MeshError, ModelError
 from ..geometry import meshes
 from ..geometry.distance import point_triangle_distances
 from ..geometry.meshes import load_mesh, primitive_mesh
+from ..interrupts import held
 from ..model.robot import Geometry, Link
+
+with held():                     # trimesh catches BaseException around its optional imports
+    import trimesh
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
 CACHE_VERSION = "4"         # bump when the way pieces are computed or kept changes

@@ -27,10 +27,13 @@ from pathlib import Path
 
 import lark
 import numpy as np
-import trimesh
 
 from kauthpy.errors import MeshError
 from kauthpy.formats.grammar import lalr_parser
+from kauthpy.interrupts import held
+
+with held():                     # trimesh catches BaseException around its optional imports
+    import trimesh
 
 
 def _warn(message: str) -> None:

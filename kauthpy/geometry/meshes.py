@@ -14,12 +14,15 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-import trimesh
 from lxml import etree
 
 from kauthpy.errors import MeshError, MissingFileError
 from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere_mesh
 from kauthpy.formats.xmlio import MAX_NUMBER
+from kauthpy.interrupts import held
+
+with held():                     # trimesh catches BaseException around its optional imports
+    import trimesh
 
 INVENTOR_SUFFIXES = (".iv", ".wrl")
 MAX_MESH_BYTES = 2 * 1024 ** 3            # a COLLADA file's XML is read whole, as pycollada reads it
