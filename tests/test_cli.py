@@ -388,3 +388,19 @@ def test_a_param_given_twice_warns_and_the_last_counts(capsys):
     out, err = capsys.readouterr()
     assert "warning: --param Range is given twice (Range=0.5, then 0.2); the last counts" in err
     assert json.loads(out)["params"]["Range"] == 0.2
+
+
+@pytest.mark.parametrize("closed, argv, code", [
+    (">&-", ["plan", "{p}", "-o", "{o}", "--seed", "1"], 0),
+    (">&-", ["solve", "{cfg}", "-o", "{o}", "--seed", "7", "--planner", "kauthpy-gbfs"], 0),
+    ("2>&-", ["plan", "{missing}"], 2),
+])
+def test_a_closed_stdout_or_stderr_is_no_internal_error(tmp_path, closed, argv, code):
+    import shlex
+
+    argv = [a.format(p=EXAMPLE, o=tmp_path / "out.xml", cfg=ROOT / "tampconfigs" / "bartender.xml",
+                     missing=tmp_path / "none.xml") for a in argv]
+    line = " ".join(shlex.quote(a) for a in [sys.executable, "-m", "kauthpy.cli.main", *argv]) + " " + closed
+    r = subprocess.run(line, shell=True, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert r.returncode == code and "internal error" not in r.stderr, r.stderr
+    assert (tmp_path / "out.xml").exists() == (code == 0)

@@ -33,6 +33,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _say(line: str) -> None:
+    """One line on stderr; nothing when stderr is closed (the exit code still tells)."""
+    try:
+        print(line, file=sys.stderr)
+    except (OSError, ValueError):
+        pass
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     print(f"warning: {message}", file=sys.stderr)
 
@@ -50,6 +58,9 @@ def _json_error(args, code: int, message: str, file, line, element) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 no solution / check failed, 2 bad input)."""
+    for name in ("stdout", "stderr"):
+        if getattr(sys, name) is None:             # started with it closed (`>&-`): its text goes nowhere
+            setattr(sys, name, open(os.devnull, "w"))
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "handler", None):
@@ -61,12 +72,12 @@ def main(argv: list[str] | None = None) -> int:
     except KauthpyError as exc:
         if args.verbose:
             raise
-        print(f"error: {exc}", file=sys.stderr)
+        _say(f"error: {exc}")
         _json_error(args, exc.exit_code, str(exc), exc.file, exc.line, exc.element)
         return exc.exit_code
     except KeyboardInterrupt:
         word, code = stopped()
-        print(word, file=sys.stderr)
+        _say(word)
         return code
     except BrokenPipeError:            # the reader went away (`kauthpy plan ... --json | head`)
         try:
@@ -78,14 +89,13 @@ def main(argv: list[str] | None = None) -> int:
         if args.verbose:
             raise
         where = f"{exc.filename}: " if exc.filename else ""
-        print(f"error: {where}{exc.strerror or exc}", file=sys.stderr)
+        _say(f"error: {where}{exc.strerror or exc}")
         _json_error(args, 2, f"{where}{exc.strerror or exc}", exc.filename, None, None)
         return 2
     except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
         if args.verbose:
             raise
-        print(f"internal error: {type(exc).__name__}: {exc} (run with -v for the traceback and "
-              "please report it)", file=sys.stderr)
+        _say(f"internal error: {type(exc).__name__}: {exc} (run with -v for the traceback and please report it)")
         return 3
 
 

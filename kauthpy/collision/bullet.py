@@ -10,16 +10,24 @@ def quiet_pybullet():
     """Return the pybullet module, imported with the C-level stdout and stderr silenced."""
     if "pybullet" in sys.modules:
         return sys.modules["pybullet"]
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved = [os.dup(1), os.dup(2)]
+    for stream in (sys.stdout, sys.stderr):
+        if stream is not None:                 # None when the program was started with it closed
+            stream.flush()
+    saved = {}
     try:
         with open(os.devnull, "wb") as null:
-            os.dup2(null.fileno(), 1)
-            os.dup2(null.fileno(), 2)
+            for fd in (1, 2):
+                try:
+                    saved[fd] = os.dup(fd)
+                except OSError:                # closed (`>&-`): its banner goes to /dev/null, it stays closed
+                    saved[fd] = None
+                os.dup2(null.fileno(), fd)
             import pybullet
     finally:
-        for fd, copy in zip((1, 2), saved):
-            os.dup2(copy, fd)
-            os.close(copy)
+        for fd, copy in saved.items():
+            if copy is None:
+                os.close(fd)
+            else:
+                os.dup2(copy, fd)
+                os.close(copy)
     return pybullet
