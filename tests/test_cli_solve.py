@@ -321,3 +321,14 @@ def test_check_warns_of_a_plugin_whose_file_names_another_action(scene, tmp_path
     main(["check", str(scene / CFG_NAME), "--actions", str(folder)])
     out = capsys.readouterr().out
     assert "warning: " in out and "PICK.py serves the action 'move' (its ACTION's name), not 'pick'" in out
+
+
+def test_solve_and_check_work_in_a_working_directory_that_was_deleted(scene, tmp_path):
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    out = tmp_path / "task.xml"
+    code = (f"import os, sys; os.chdir({str(gone)!r}); os.rmdir({str(gone)!r}); "
+            f"sys.argv = ['kauthpy', 'solve', {str(scene / CFG_NAME)!r}, '-o', {str(out)!r}, '--seed', '7', "
+            "'--planner', 'kauthpy-astar', '-q']; from kauthpy.cli.main import run; run()")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert r.returncode == 0 and out.exists(), r.stderr

@@ -213,12 +213,31 @@ def _validate(obj, path: Path, what: str, default_name: str | None) -> tuple:
     return name.strip(), refine, check, arity
 
 
+@contextlib.contextmanager
+def cwd_kept():
+    """Put the working directory back after the body if a plugin moved it (kauthpy's relative paths
+    stay its own); a directory that was gone already (deleted under us) is left as it is."""
+    try:
+        cwd = os.getcwd()
+    except OSError:
+        cwd = None
+    try:
+        yield
+    finally:
+        if cwd is not None:
+            try:
+                if os.getcwd() != cwd:
+                    os.chdir(cwd)
+            except OSError:                     # the plugin removed it: nothing to go back to
+                with contextlib.suppress(OSError):
+                    os.chdir(cwd)
+
+
 def _load_file(path: Path, folder: ActionDir,
                rank: int) -> tuple[list[ActionPlugin], list[ActionPluginError]]:
     modname = _module_name(folder.path, path.stem)
-    cwd = os.getcwd()
     try:
-        with watchdog(IMPORT_SECONDS):
+        with cwd_kept(), watchdog(IMPORT_SECONDS):
             mod = _import(path, modname)
     except PluginStuck:
         return [], [ActionPluginError(f"action plugin did not finish importing within {IMPORT_SECONDS:g} s; it "
@@ -227,9 +246,6 @@ def _load_file(path: Path, folder: ActionDir,
         return [], [ActionPluginError(f"action plugin cannot be imported: {type(exc).__name__}: {exc}",
                                       file=path, line=_error_line(exc, path), key=action_key(path.stem),
                                       rank=rank)]
-    finally:
-        if os.getcwd() != cwd:                  # importing a plugin must not move kauthpy's relative paths
-            os.chdir(cwd)
     has_one, has_many = hasattr(mod, "ACTION"), hasattr(mod, "ACTIONS")
     if has_one == has_many:
         why = "defines both ACTION and ACTIONS" if has_one else "defines neither ACTION nor ACTIONS"

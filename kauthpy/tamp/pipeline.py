@@ -21,7 +21,6 @@ reported solved.
 from __future__ import annotations
 
 import logging
-import os
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -34,7 +33,7 @@ from ..errors import KauthpyError, NoSolutionError
 from ..formats.tampconfig_xml import EntryMatchError, Issue, TampConfigSpec, check_tampconfig, parse_tampconfig
 from ..formats.taskfile_xml import ObjectPose, TaskFile, taskfile_to_string
 from ..model.se3 import pose_to_matrix
-from .actions import (ActionRegistry, PluginStuck, action_search_path, check_actions, load_actions, run_plugin,
+from .actions import (ActionRegistry, PluginStuck, cwd_kept, action_search_path, check_actions, load_actions, run_plugin,
                       watchdog)
 from .motion_service import (KauthpyMotionService, axis_angle_pose, conf_width, flags_of, layouts_for_width,
                              link_frame, physical_key, pose_to_matrix_from, quat_pose, stage)
@@ -360,9 +359,8 @@ class _Pipeline:
             t0 = time.perf_counter()
             # a plugin gets the budget's rest and STUCK_GRACE; one that still has not returned is stopped
             limit = None if self.time_budget is None else max(0.0, self.time_budget - self.elapsed()) + STUCK_GRACE
-            cwd = os.getcwd()
             try:
-                with watchdog(limit):
+                with cwd_kept(), watchdog(limit):
                     result = next(gen)
             except StopIteration:
                 return None
@@ -370,9 +368,6 @@ class _Pipeline:
                 name = plugin.file.name if plugin is not None else "the plugin"
                 raise _Budget(f"action plugin {name} did not return from {rec.action} within the time budget "
                               f"({self.time_budget:g} s and {STUCK_GRACE:g} s more); it was interrupted") from None
-            finally:
-                if os.getcwd() != cwd:          # a plugin changed directory: relative paths stay ours
-                    os.chdir(cwd)
             rec.time += time.perf_counter() - t0
             calls = self.service.calls[calls0:]
             rec.calls += len(calls)
