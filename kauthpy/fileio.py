@@ -18,6 +18,16 @@ from pathlib import Path
 from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
 
 
+def cache_root() -> Path:
+    """kauthpy's cache folder: $KAUTHPY_CACHE, else $XDG_CACHE_HOME/kauthpy (only an absolute value
+    counts, as the XDG rule says), else ~/.cache/kauthpy. Not created here."""
+    root = os.environ.get("KAUTHPY_CACHE")
+    if root:
+        return Path(root)
+    xdg = os.environ.get("XDG_CACHE_HOME", "")
+    return (Path(xdg) if os.path.isabs(xdg) else Path.home() / ".cache") / "kauthpy"
+
+
 MISSING = "missing"
 _UNUSABLE = {errno.ELOOP: "a symbolic link loop", errno.ENAMETOOLONG: "a name too long for the file system",
              errno.EACCES: "behind a folder that cannot be read"}

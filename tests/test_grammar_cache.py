@@ -26,3 +26,18 @@ def test_unwritable_cache_falls_back_to_building(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(blocker))  # a file, so no folder can be made below it
     assert grammar.cache_dir() is None
     assert grammar.lalr_parser(GRAMMAR).parse("x").children == ["x"]
+
+
+def test_the_cache_root_follows_kauthpy_cache_then_an_absolute_xdg_cache_home(monkeypatch, tmp_path):
+    from pathlib import Path
+
+    from kauthpy.fileio import cache_root
+
+    monkeypatch.delenv("KAUTHPY_CACHE", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert cache_root() == tmp_path / "kauthpy"
+    for relative in ("", "rel/cache"):                      # the XDG rule: not absolute means unset
+        monkeypatch.setenv("XDG_CACHE_HOME", relative)
+        assert cache_root() == Path.home() / ".cache" / "kauthpy"
+    monkeypatch.setenv("KAUTHPY_CACHE", str(tmp_path / "mine"))
+    assert cache_root() == tmp_path / "mine"

@@ -317,9 +317,13 @@ def zygote_main(fd: int) -> None:
     except (EOFError, OSError):
         return
     except BaseException as exc:  # noqa: BLE001 - sent to the parent as one clear error
-        conn.send(("error", error_payload(exc)))
+        with contextlib.suppress(OSError):
+            conn.send(("error", error_payload(exc)))
         return
-    conn.send(("ready",))
+    try:
+        conn.send(("ready",))
+    except OSError:                  # the parent went away while the problems were loading
+        return
     _Forker(conn, runner, ctx, max(1, int(slots)), console_dir).serve()
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from ..errors import MeshError, ModelError
+from ..fileio import cache_root
 from ..geometry import meshes
 from ..geometry.distance import point_triangle_distances
 from ..geometry.meshes import load_mesh, primitive_mesh
@@ -58,11 +59,8 @@ def link_trimesh(link: Link) -> trimesh.Trimesh | None:
 
 
 def default_cache_dir() -> Path:
-    """Where convex pieces are kept: $KAUTHPY_CACHE/collision, else ~/.cache/kauthpy/collision."""
-    root = os.environ.get("KAUTHPY_CACHE")
-    if root:
-        return Path(root) / "collision"
-    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "kauthpy" / "collision"
+    """Where convex pieces are kept: the collision folder of kauthpy's cache (fileio.cache_root)."""
+    return cache_root() / "collision"
 
 
 class HullCache:

@@ -8,11 +8,12 @@ from pathlib import Path
 
 import lark
 
+from ..fileio import cache_root
+
 
 def cache_dir() -> Path | None:
     """kauthpy's private cache folder (created on demand), or None when it cannot be made."""
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    path = Path(base) / "kauthpy"
+    path = cache_root()
     try:
         path.mkdir(mode=0o700, parents=True, exist_ok=True)
     except OSError:
