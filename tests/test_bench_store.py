@@ -118,3 +118,19 @@ def test_format_refuses_block_markers():
     exp = LogExperiment("x", "OMPL 2.0.1", "h", "d", "|>>> sneaky", None, "1", 1.0, 1.0, 1, 0.0)
     with pytest.raises(ValueError, match="block line"):
         format_log(exp)
+
+
+@pytest.mark.parametrize("text, words", [("database or disk is full", "no space is left"),
+                                         ("attempt to write a readonly database", "read-only")])
+def test_a_database_that_cannot_be_written_is_one_store_error(tmp_path, text, words):
+    import sqlite3
+
+    from kauthpy.bench.store import StoreError, _writing
+
+    with pytest.raises(StoreError, match=words) as info:
+        with _writing(tmp_path / "b.db"):
+            raise sqlite3.OperationalError(text)
+    assert str(tmp_path / "b.db") in str(info.value)
+    with pytest.raises(sqlite3.OperationalError):           # anything else is a bug, shown as one
+        with _writing(tmp_path / "b.db"):
+            raise sqlite3.OperationalError("no such column: x")

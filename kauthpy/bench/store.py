@@ -217,6 +217,25 @@ def _planner_id(db: sqlite_utils.Database, name: str, settings: str) -> int:
     return int(db["plannerConfigs"].insert({"id": None, "name": name, "settings": settings}).last_pk)
 
 
+@contextlib.contextmanager
+def _writing(path: Path):
+    """sqlite's 'disk is full', 'readonly database' and I/O errors as one StoreError naming the file."""
+    try:
+        yield
+    except sqlite3.OperationalError as exc:
+        text = str(exc)
+        if "full" in text:
+            why = "no space is left on its disk"
+        elif "readonly" in text or "read-only" in text:
+            why = "it or its folder cannot be written (read-only)"
+        elif "I/O" in text or "disk" in text:
+            why = f"the disk failed ({text})"
+        else:
+            raise
+        raise StoreError(f"cannot write the benchmark database {path}: {why}; the runs stored so far are "
+                         "kept") from None
+
+
 class BenchmarkStore:
     """An open benchmark database: finished runs, appending runs, and the logs' content."""
 
@@ -265,7 +284,8 @@ class BenchmarkStore:
                                  "folder) before a new benchmark database is made there (nothing was changed)")
         tmp = folder / f".{name}.{os.getpid()}.partial"
         try:
-            _create(tmp, experiments)
+            with _writing(final):
+                _create(tmp, experiments)
             os.link(tmp, final)              # never replaces a file that appeared meanwhile
         except FileExistsError:
             raise StoreError(f"{final} appeared while the benchmark was being prepared; rerun "
@@ -277,15 +297,16 @@ class BenchmarkStore:
 
     def _update_run_counts(self, experiments: list[ExperimentInit]) -> None:
         """A resumed benchmark may ask for more (or fewer) runs, or name its logs anew."""
-        for e in experiments:
-            log = next((v for n, _, v in e.properties if n == "log_file"), None)
-            stored = self.db.execute(     # the runs a planner has already: a smaller --runs deletes none of them
-                "SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM runs r JOIN experiments x ON r.experimentid = x.id "
-                "WHERE x.experiment_index=? GROUP BY r.plannerid)", (e.index,)).fetchone()[0] or 0
-            count = max(int(e.run_count), int(stored))
-            self.db.execute("UPDATE experiments SET runcount=?, log_file=? WHERE experiment_index=? AND "
-                            "(runcount!=? OR log_file IS NOT ?)", (count, log, e.index, count, log))
-        self.db.conn.commit()
+        with _writing(self.path):
+            for e in experiments:
+                log = next((v for n, _, v in e.properties if n == "log_file"), None)
+                stored = self.db.execute(     # the runs a planner has already: a smaller --runs deletes none of them
+                    "SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM runs r JOIN experiments x ON r.experimentid = x.id "
+                    "WHERE x.experiment_index=? GROUP BY r.plannerid)", (e.index,)).fetchone()[0] or 0
+                count = max(int(e.run_count), int(stored))
+                self.db.execute("UPDATE experiments SET runcount=?, log_file=? WHERE experiment_index=? AND "
+                                "(runcount!=? OR log_file IS NOT ?)", (count, log, e.index, count, log))
+            self.db.conn.commit()
 
     def seed(self) -> str:
         """The benchmark's base seed as stored."""
@@ -305,10 +326,11 @@ class BenchmarkStore:
         for c in RUN_COLUMNS:
             v = values.get(c)
             row[c] = None if isinstance(v, float) and not math.isfinite(v) else v
-        self.db.execute("UPDATE experiments SET totaltime = totaltime + ? WHERE experiment_index=?",
-                        (float(seconds), experiment))
-        self.db["runs"].insert(row)              # commits both
-        self.db.conn.commit()
+        with _writing(self.path):
+            self.db.execute("UPDATE experiments SET totaltime = totaltime + ? WHERE experiment_index=?",
+                            (float(seconds), experiment))
+            self.db["runs"].insert(row)              # commits both
+            self.db.conn.commit()
 
     def log_experiments(self) -> list[tuple[str, LogExperiment]]:
         """(log file name, content) of every experiment, rebuilt from the database alone."""
