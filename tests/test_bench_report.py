@@ -102,3 +102,16 @@ def test_a_report_whose_outputs_are_in_the_way_writes_nothing(results):
     with pytest.raises(StoreError, match="report.html is a folder"):
         build_report(folder)
     assert sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")) == [db.name, "report.html"]
+
+
+def test_a_report_in_a_read_only_folder_says_so(tmp_path, monkeypatch):
+    from kauthpy.bench import report as report_module
+    from kauthpy.bench.store import StoreError
+
+    out = run_benchmark(plan_benchmark(bench_file(tmp_path, runs=1)), tmp_path / "o", seed=1, runner=FakeRuns())
+
+    def readonly(*args, **kwargs):
+        raise sqlite3.OperationalError("attempt to write a readonly database")
+    monkeypatch.setattr(report_module, "BenchmarkStore", readonly)
+    with pytest.raises(StoreError, match="is read-only; copy the folder somewhere writable"):
+        build_report(tmp_path / "o", out.database)

@@ -352,6 +352,12 @@ def build_report(folder: str | Path, database: Path | None = None) -> Report:
         with BenchmarkStore(db_path) as store, np.errstate(all="ignore"):
             summaries = summarize(store)
             logs = store.write_logs(folder)
+    except sqlite3.OperationalError as exc:
+        if "readonly" not in str(exc):
+            raise StoreError(f"{db_path}: the database cannot be read (OperationalError: {exc}); is it damaged?") \
+                from None
+        raise StoreError(f"{db_path}: the report is rebuilt in its folder and the database opened for writing, but "
+                         f"{folder} is read-only; copy the folder somewhere writable") from None
     except (ValueError, TypeError, KeyError, IndexError, sqlite3.Error, NotFoundError) as exc:
         what = f"{exc.__class__.__name__}: {exc}" if str(exc) else (
             "a row it refers to is missing" if isinstance(exc, NotFoundError) else exc.__class__.__name__)
