@@ -35,7 +35,7 @@ def test_rrtconnect_benchmark_file_end_to_end(tmp_path):
     assert r.returncode == 0, r.stderr
     for alias in ("RRTconnect_002", "RRTconnect_005", "RRTconnect_010"):
         assert any(ln.strip().startswith(alias) for ln in r.stdout.splitlines()), r.stdout
-    assert "it/s" not in r.stdout and "run/s" in r.stderr                    # the bar is on stderr
+    assert "run/s" not in r.stdout + r.stderr            # a pipe gets no progress frames (a log would hold them)
     log, db = out / "resultRRTconnect.log", out / "benchmarking_RRTconnect.db"
     ref = tmp_path / "ref.db"
     statistics_script([log], ref)
@@ -134,3 +134,33 @@ def test_prm_samplers_and_threshold_sweep_on_the_s_passage(tmp_path):
     settings = dict(conn.execute("SELECT name, settings FROM plannerConfigs"))
     assert "Sampler 0(r) 1(h) 2(sdk) 3(g) = 1\n;" in settings["geometric_PRM[Sampler=halton,DistanceThreshold=0.3]"]
     assert "DistanceThreshold = 0.3\n;" in settings["geometric_PRM[Sampler=halton,DistanceThreshold=0.3]"]
+
+
+def test_the_progress_bar_is_drawn_on_a_terminal(tmp_path):
+    """On a terminal stderr the bar is there (on a pipe it is not: see the end-to-end test above)."""
+    import pty
+
+    import fcntl
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))     # a terminal 100 wide
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT)] + sys.path))
+    bench = tmp_path / "b.xml"
+    bench.write_text(f'<Benchmark Name="b"><Problem File="{DOORWAY}" PlannerAlias="RRTC"/>'
+                     '<Parameter Name="runCount" Value="2"/><Parameter Name="maxTime" Value="2"/></Benchmark>')
+    proc = subprocess.Popen([sys.executable, "-m", "kauthpy.cli.main", "benchmark", str(bench), "-o",
+                             str(tmp_path / "o"), "--seed", "1"], stdout=subprocess.DEVNULL, stderr=slave, env=env)
+    os.close(slave)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:                   # the terminal closed: the command ended
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(master)
+    assert proc.wait(timeout=300) == 0 and b"run/s" in seen

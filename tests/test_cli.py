@@ -137,12 +137,15 @@ def test_plan_and_conf_never_overwrite_a_file_the_problem_reads(tmp_path):
     shutil.copy(ROOT / "controls" / "bar_planar.cntr", scene / "bar_planar.cntr")
     problem = scene / "doorway.xml"
     problem.write_text(EXAMPLE.read_text().replace("../controls/bar_planar.cntr", "bar_planar.cntr"))
-    for argv, target in ((["plan", problem, "--seed", 3, "-o"], scene / "bar_planar.cntr"),
-                         (["plan", problem, "--seed", 3, "--picture"], scene / "models/robots/bar.urdf"),
-                         (["conf", problem, "--controls", "0.2 0.5 0.25", "--picture"], scene / "bar_planar.cntr")):
+    # a --picture is a .png, which no problem reads: the name is refused for that before anything else
+    reads, png = "is a file the problem reads", "pictures are written as PNG"
+    for argv, target, says in ((["plan", problem, "--seed", 3, "-o"], scene / "bar_planar.cntr", reads),
+                               (["plan", problem, "--seed", 3, "--picture"], scene / "models/robots/bar.urdf", png),
+                               (["conf", problem, "--controls", "0.2 0.5 0.25", "--picture"], scene / "bar_planar.cntr",
+                                png)):
         before = target.read_bytes()
         r = run(*argv, target, "--force")
-        assert r.returncode == 2 and "is a file the problem reads" in r.stderr, r.stderr
+        assert r.returncode == 2 and says in r.stderr, r.stderr
         assert target.read_bytes() == before
 
 
