@@ -179,16 +179,22 @@ def test_a_moved_convex_part_moves_its_triangles_too(tmp_path):
             assert set(want) == ({True} if x in (0.0, 5.0) else {True, False})
 
 
-def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tmp_path, monkeypatch):
-    """A second world reads an obstacle's convex parts from the cache, the same arrays and the same
-    verdicts; a damaged cache file is computed again, not an error."""
-    import kauthpy.collision.hulls as hulls
+def drum_crossed(tmp_path):
+    """The arm beside a drum it crosses at some angles: (problem, 21 rows, their verdicts), cache in tmp_path."""
     (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
     (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
     problem = load_problem(tmp_path / "p.xml")
     rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
     with PybulletWorld(problem, cache_dir=tmp_path) as world:
         want = [world.is_valid(r) for r in rows]
+    return problem, rows, want
+
+
+def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tmp_path, monkeypatch):
+    """A second world reads an obstacle's convex parts from the cache, the same arrays and the same
+    verdicts; a damaged cache file is computed again, not an error."""
+    import kauthpy.collision.hulls as hulls
+    problem, rows, want = drum_crossed(tmp_path)
     kept = list(tmp_path.glob("solids-*.npz"))
     assert len(kept) == 1 and set(want) == {True, False}
     link = problem.obstacles[0].model.links[0]
@@ -214,12 +220,7 @@ def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tm
 def test_a_damaged_hull_cache_file_is_computed_again_not_trusted(tmp_path, damage):
     """An emptied link file once meant 'this link has no pieces': the robot lost its geometry and a
     path through the wall came out 'solved'. A file that is not whole is computed again."""
-    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
-    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
-    problem = load_problem(tmp_path / "p.xml")
-    rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
-    with PybulletWorld(problem, cache_dir=tmp_path) as world:
-        want = [world.is_valid(r) for r in rows]
+    problem, rows, want = drum_crossed(tmp_path)
     assert set(want) == {True, False}
     for f in tmp_path.glob("*.obj"):
         text = f.read_text()
@@ -233,14 +234,12 @@ def test_a_cache_entry_that_cannot_be_written_is_named(tmp_path):
     from kauthpy.collision.hulls import HullCache
     from kauthpy.errors import ModelError
 
-    (tmp_path / "drum.urdf").write_text(DRUM.format(r=0.6))
-    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.3))
-    problem = load_problem(tmp_path / "p.xml")
+    problem, _, _ = drum_crossed(tmp_path)
     link = problem.robots[0].model.links[1]
     cache = HullCache(tmp_path / "cache")
     path = cache.link_obj(link)
     path.unlink()
     path.mkdir()                                             # a folder where the file goes
     with pytest.raises(ModelError, match="cannot write the collision cache file .*link-") as info:
-        cache.link_obj(link)
+        HullCache(tmp_path / "cache").link_obj(link)          # the next process
     assert ".tmp" not in str(info.value) and not list((tmp_path / "cache").glob("*.tmp"))

@@ -82,6 +82,7 @@ class HullCache:
         self.decompose = decompose
         self.tolerance = float(tolerance)
         self._deviation: dict[Path, float] = {}
+        self._checked: dict[Path, int] = {}       # link files found whole in this process: their piece counts
         self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
         try:
             self.dir.mkdir(parents=True, exist_ok=True)
@@ -99,8 +100,11 @@ class HullCache:
         """
         tolerance = 0.0 if exact else self.tolerance
         path = self.dir / f"link-{self._key(link, tolerance)}.obj"
-        kept = _kept_pieces(path)
+        kept = self._checked.get(path)
+        if kept is None:
+            kept = _kept_pieces(path)
         if kept is not None:                # a whole file written by _write_obj (or computed anew)
+            self._checked[path] = kept
             return path if kept else None
         pieces = self._compute(link)
         deviation = 0.0
@@ -109,6 +113,7 @@ class HullCache:
             pieces = [p for p, _ in simplified]
             deviation = max((d for _, d in simplified), default=0.0)
         _write_obj(path, pieces, f"{_DEVIATION}{deviation!r}" if deviation > 0 else None)
+        self._checked[path] = len(pieces)
         return path if pieces else None
 
     def deviation(self, link: Link) -> float:
