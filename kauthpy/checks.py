@@ -32,6 +32,12 @@ class CheckReport:
     def ok(self) -> bool:
         return not self.errors
 
+    def include(self, sub: "CheckReport", name: str) -> None:
+        """Take in the report of a file this one names (its summary lines prefixed with `name`)."""
+        self.summary.extend(f"{name}: {line}" for line in sub.summary)
+        self.warnings.extend(sub.warnings)
+        self.errors.extend(sub.errors)
+
     def to_dict(self) -> dict:
         return {"file": self.file, "ok": self.ok, "summary": self.summary, "warnings": self.warnings,
                 "errors": [str(e) for e in self.errors]}
@@ -156,9 +162,7 @@ def check_benchmark_file(path: str | Path, models: tuple = ()) -> CheckReport:
             except KauthpyError as exc:
                 report.errors.append(exc)
                 continue
-            report.summary.extend(f"{entry.written}: {line}" for line in sub.summary)
-            report.warnings.extend(sub.warnings)
-            report.errors.extend(sub.errors)
+            report.include(sub, entry.written)
     return report
 
 
@@ -236,9 +240,7 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
         except KauthpyError as e:
             report.errors.append(e)
         else:
-            report.summary.extend(f"{f.kautham.path.name}: {line}" for line in sub.summary)
-            report.warnings.extend(sub.warnings)
-            report.errors.extend(sub.errors)
+            report.include(sub, f.kautham.path.name)
             _references(cfg, f.kautham.path, models, report)
     return report
 

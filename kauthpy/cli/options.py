@@ -13,7 +13,7 @@ from ..errors import KauthpyError
 from ..formats.xmlio import decimal, nonfinite_word
 
 
-def models_dir(text: str) -> str:
+def existing_dir(text: str) -> str:
     """A --models or --actions value: an existing directory (argparse type)."""
     if not Path(text).is_dir():
         raise argparse.ArgumentTypeError(f"not a directory: {text!r}")
@@ -22,13 +22,13 @@ def models_dir(text: str) -> str:
 
 def add_actions(p: argparse.ArgumentParser) -> None:
     """--actions DIR (repeatable): action plugin folders searched before actions/ beside the tampconfig."""
-    p.add_argument("--actions", action="append", default=[], metavar="DIR", type=models_dir,
+    p.add_argument("--actions", action="append", default=[], metavar="DIR", type=existing_dir,
                    help="a folder of action plugins, searched before actions/ beside the tampconfig (repeatable)")
 
 
 def add_models(p: argparse.ArgumentParser) -> None:
     """--models DIR (repeatable): extra directories searched first for robots, obstacles and controls."""
-    p.add_argument("--models", action="append", default=[], metavar="DIR", type=models_dir,
+    p.add_argument("--models", action="append", default=[], metavar="DIR", type=existing_dir,
                    help="a models directory searched before the problem's own (repeatable)")
 
 

@@ -88,9 +88,9 @@ class Problem:
             obs_controls, "obstacle control vector")
         return {b.name: s for b, s in zip(self.obstacles, self.obstacle_controls.body_states(c))}
 
-    def set_robot_controls(self, path: str | Path) -> ControlSet:
-        """Swap the robot control file at run time (found on the problem's search path as Kautham finds
-        it, else as the path is written: relative to the working directory)."""
+    def control_file(self, path: str | Path) -> Path:
+        """A control file named at run time: on the problem's search path as Kautham finds it, else as
+        the path is written (relative to the working directory); MissingFileError saying why not."""
         p = self.search.find(str(path)) or (Path(path) if regular(Path(path)) else None)
         if p is None:
             kind = path_kind(path)
@@ -98,7 +98,11 @@ class Problem:
                 raise MissingFileError(f"robot control file expected, found {kind}", file=str(path))
             tried = ", ".join([*map(str, self.search.dirs), "the current directory"])
             raise MissingFileError(f"robot control file not found (searched: {tried})", file=str(path))
-        parsed = parse_controls(p)
+        return p
+
+    def set_robot_controls(self, path: str | Path) -> ControlSet:
+        """Swap the robot control file at run time (found as control_file finds it)."""
+        parsed = parse_controls(self.control_file(path))
         self.warnings.extend(w for w in parsed.warnings if w not in self.warnings)
         self.robot_controls = from_spec(parsed, self.robots, self.robot_controls.se3)
         return self.robot_controls

@@ -178,11 +178,8 @@ def block_resolution(problem: Problem, flags: Flags, mode: str = "default"):
 
 def flags_of_file(problem: Problem, path: str | Path, prev: Flags | None = None) -> Flags:
     """The SE3 layout a control file gives the problem's robots."""
-    p = problem.search.find(str(path)) or (Path(path) if regular(Path(path)) else None)
-    if p is None:
-        raise KauthpyError(f"control file {path} not found", file=str(problem.file))
     keep = list(prev) if prev is not None else list(problem.robot_controls.se3)
-    return flags_of(from_spec(parse_controls(p), problem.robots, keep))
+    return flags_of(from_spec(parse_controls(problem.control_file(path)), problem.robots, keep))
 
 
 def _describe(world, row) -> str:
