@@ -5,6 +5,9 @@ that may lie inside a convex part on a copy of the part's own triangles."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -202,7 +205,7 @@ def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tm
     calls = []
     monkeypatch.setattr(hulls, "solid_parts", lambda mesh: calls.append(1) or computed)
     cache = hulls.HullCache(tmp_path)
-    solids, rest = cache.solid_parts(link, hulls.link_trimesh(link))
+    solids, rest = cache.solid_parts(link, cache.triangles(link))
     assert not calls and len(solids) == len(computed[0]) == 1
     (hv, hf), part = solids[0]
     (cv, cf), cpart = computed[0][0]
@@ -214,6 +217,34 @@ def test_solid_parts_are_kept_on_disk_and_recomputed_when_the_file_is_damaged(tm
     kept[0].write_bytes(kept[0].read_bytes()[:40])                 # a truncated file
     with PybulletWorld(problem, cache_dir=tmp_path) as damaged:
         assert [damaged.is_valid(r) for r in rows] == want and calls == [1]
+
+
+
+def test_obstacle_triangles_are_kept_on_disk_and_a_warm_world_needs_no_trimesh(tmp_path):
+    """A world whose geometry is all in the cache is built without importing trimesh or scipy (a
+    second faster on every command); a damaged triangle file is read again from the mesh."""
+    problem, rows, want = drum_crossed(tmp_path)
+    kept = list(tmp_path.glob("tris-*.npz"))
+    assert kept
+    script = textwrap.dedent(f"""
+        import sys
+        import numpy as np
+        from kauthpy.model.problem import load_problem
+        from kauthpy.collision.pybullet_world import PybulletWorld
+        problem = load_problem({str(tmp_path / "p.xml")!r})
+        rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
+        with PybulletWorld(problem, cache_dir={str(tmp_path)!r}) as world:
+            print([world.is_valid(r) for r in rows])
+        print(sorted(m for m in sys.modules if m.split(".")[0] in ("trimesh", "scipy"))[:3])
+    """)
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    verdicts, modules = out.stdout.splitlines()
+    assert verdicts == str(want) and modules == "[]"
+    for f in kept:
+        f.write_bytes(b"PK\x03\x04 not a whole file")
+    with PybulletWorld(problem, cache_dir=tmp_path) as again:
+        assert [again.is_valid(r) for r in rows] == want
 
 
 @pytest.mark.parametrize("damage", ["empty", "garbage", "truncated", "old"])

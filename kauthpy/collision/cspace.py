@@ -18,7 +18,8 @@ import itertools
 import math
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError
+
+from ..lazy import spatial
 
 EPS = 1e-5            # states this close to a C-obstacle's boundary go to the collision world: in
                       # model units for a scene within 1 of the origin, relative beyond (see band)
@@ -40,8 +41,8 @@ def minkowski_halfspaces(fixed: np.ndarray, moving: np.ndarray) -> np.ndarray | 
     by which the point set `moving` touches the convex hull of `fixed`; None if it is flat."""
     pts = (fixed[:, None, :] - moving[None, :, :]).reshape(-1, 3)
     try:
-        return ConvexHull(pts).equations
-    except (QhullError, ValueError):
+        return spatial.ConvexHull(pts).equations
+    except (spatial.QhullError, ValueError):
         return None
 
 

@@ -11,20 +11,18 @@ import tempfile
 import warnings
 import zipfile
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError
 
 from ..errors import MeshError, ModelError
 from ..fileio import cache_root
 from ..geometry import meshes
 from ..geometry.distance import point_triangle_distances
 from ..geometry.meshes import load_mesh, primitive_mesh
-from ..interrupts import held
+from ..lazy import spatial, trimesh
 from ..model.robot import Geometry, Link
 
-with held():                     # trimesh catches BaseException around its optional imports
-    import trimesh
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
 CACHE_VERSION = "4"         # bump when the way pieces are computed or kept changes
@@ -33,6 +31,18 @@ SIMPLIFY_MIN = 64           # pieces with more hull vertices than this are simpl
 _DEVIATION = "# kauthpy deviation "   # first line of a link's .obj: how much its pieces were simplified
 
 Piece = tuple[np.ndarray, np.ndarray]          # (k, 3) vertices, (m, 3) faces, in the link frame
+
+
+class Triangles(NamedTuple):
+    """Triangles of collision geometry in a link frame, as worlds are built from them (no trimesh)."""
+
+    vertices: np.ndarray        # (n, 3) float64
+    faces: np.ndarray           # (m, 3) int64
+
+    @classmethod
+    def of(cls, mesh) -> "Triangles":
+        """The triangles of a trimesh mesh (or of anything with vertices and faces)."""
+        return cls(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64))
 
 
 def geometry_mesh(g: Geometry) -> trimesh.Trimesh:
@@ -83,6 +93,7 @@ class HullCache:
         self.tolerance = float(tolerance)
         self._deviation: dict[Path, float] = {}
         self._checked: dict[Path, int] = {}       # link files found whole in this process: their piece counts
+        self._triangles: dict[Path, Triangles] = {}   # link triangle files read in this process
         self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
         try:
             self.dir.mkdir(parents=True, exist_ok=True)
@@ -150,17 +161,32 @@ class HullCache:
             _write_obj(path, pieces)
         return path
 
-    def solid_parts(self, link: Link, mesh: trimesh.Trimesh) -> tuple[list[tuple[Piece, trimesh.Trimesh]],
-                                                                      trimesh.Trimesh | None]:
-        """`solid_parts(mesh)` of a link's collision mesh (`link_trimesh(link)`), kept on disk."""
+    def triangles(self, link: Link) -> Triangles | None:
+        """A link's collision triangles (`link_trimesh(link)`), kept on disk; None if it has none."""
+        path = self.dir / f"tris-{self._key(link, 0.0)}.npz"
+        kept = self._triangles.get(path)
+        if kept is None:
+            kept = _read_triangles(path)
+            if kept is None:
+                mesh = link_trimesh(link)
+                kept = Triangles.of(mesh) if mesh is not None else Triangles(np.zeros((0, 3)),
+                                                                              np.zeros((0, 3), np.int64))
+                _save_npz(path, {"vertices": kept.vertices, "faces": kept.faces})
+            self._triangles[path] = kept
+        return kept if len(kept.faces) else None
+
+    def solid_parts(self, link: Link, mesh: Triangles) -> tuple[list[tuple[Piece, Triangles]], Triangles | None]:
+        """`solid_parts` of a link's collision triangles (`triangles(link)`), kept on disk."""
         path = self.dir / f"solids-{self._key(link, 0.0)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-{MAX_SOLIDS}.npz"
         kept = _read_solids(path)
         if kept is not None:
             solids, rest, plain = kept
             return ([], mesh) if plain else (solids, rest)
-        solids, rest = solid_parts(mesh)
+        solids, rest = solid_parts(trimesh.Trimesh(mesh.vertices, mesh.faces, process=False))
         _write_solids(path, solids, rest)
-        return solids, rest
+        if not solids:
+            return [], mesh
+        return [(piece, Triangles.of(part)) for piece, part in solids], None if rest is None else Triangles.of(rest)
 
     def _key(self, link: Link, tolerance: float) -> str:
         h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{tolerance!r}|"
@@ -323,8 +349,8 @@ def _simplify(piece: Piece, tol: float) -> tuple[Piece, float]:
     if len(v) <= SIMPLIFY_MIN or _planes(piece) is None:
         return piece, 0.0
     try:
-        pts = v[ConvexHull(v).vertices]
-    except QhullError:
+        pts = v[spatial.ConvexHull(v).vertices]
+    except spatial.QhullError:
         return piece, 0.0
     if len(pts) <= SIMPLIFY_MIN:
         return piece, 0.0
@@ -334,8 +360,8 @@ def _simplify(piece: Piece, tol: float) -> tuple[Piece, float]:
     while len(keep) < len(pts):
         idx = sorted(keep)
         try:
-            hull = ConvexHull(pts[idx])
-        except QhullError:          # the extremes are flat: add an even spread of points
+            hull = spatial.ConvexHull(pts[idx])
+        except spatial.QhullError:          # the extremes are flat: add an even spread of points
             keep |= set(range(0, len(pts), max(1, len(pts) // 16)))
             continue
         eq = hull.equations
@@ -374,6 +400,11 @@ def _write_solids(path: Path, solids: list[tuple[Piece, trimesh.Trimesh]], rest:
         arrays.update({f"hull_v{k}": v, f"hull_f{k}": f, f"part_v{k}": part.vertices, f"part_f{k}": part.faces})
     if solids and rest is not None:
         arrays.update(rest_v=rest.vertices, rest_f=rest.faces)
+    _save_npz(path, arrays)
+
+
+def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    """Write arrays to a cache file whole (a temporary file renamed), or not at all."""
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:
@@ -384,10 +415,22 @@ def _write_solids(path: Path, solids: list[tuple[Piece, trimesh.Trimesh]], rest:
             tmp.unlink()
 
 
+def _read_triangles(path: Path) -> Triangles | None:
+    """The Triangles a cache file holds, or None when there is no whole, well-formed file."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            v, f = np.asarray(data["vertices"], np.float64), np.asarray(data["faces"], np.int64)
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return None
+    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or (f.size and not 0 <= f.min() <= f.max() < len(v)):
+        return None
+    return Triangles(v, f)
+
+
 def _read_solids(path: Path):
     """(solids, rest, plain) as _write_solids kept them, or None when there is no readable file."""
     def mesh(v, f):
-        return trimesh.Trimesh(np.asarray(v, float), np.asarray(f, np.int64), process=False)
+        return Triangles(np.asarray(v, np.float64), np.asarray(f, np.int64))
     try:
         with np.load(path, allow_pickle=False) as data:
             count, has_rest = int(data["solids"]), bool(data["rest"])

@@ -57,7 +57,7 @@ from .contacts import (BREAKING, MARGIN, STATIC_GROUP, STATIC_MASK, TRUST, Certa
 from .cspace import SliceTable, band, build_table, slice_polytopes
 from .fastcheck import CompiledChecker, Held, RobotSpec, prepare, self_pairs
 from .fastcheck import available as compiled_available
-from .hulls import TOLERANCE, HullCache, link_trimesh
+from .hulls import TOLERANCE, HullCache
 
 MAX_MULTIBODY_LINKS = 127    # measured: createMultiBody takes 127 links beside the base, GetJointInfo fails past
 from .world import CollisionReport, Contact
@@ -232,7 +232,7 @@ class PybulletWorld:
         triangles outside every detection pass (twin), which decides when a piece may be inside
         (see Certainty).  The other parts stay one concave triangle mesh (twin -1).
         """
-        mesh = link_trimesh(link)
+        mesh = self._hulls.triangles(link)
         if mesh is None:
             return []
         p = self._p
@@ -912,6 +912,13 @@ class PybulletWorld:
         self._tables[key] = table
         return table
 
+    def _link_triangles(self, link) -> np.ndarray:
+        """(t, 3, 3) collision triangles of an obstacle link in its own frame."""
+        mesh = self._hulls.triangles(link)
+        if mesh is None:
+            return np.zeros((0, 3, 3))
+        return mesh.vertices[mesh.faces]
+
     def obstacle_triangles(self) -> np.ndarray:
         """(t, 3, 3) world triangles of every collision obstacle not attached, as placed now."""
         triangles = []
@@ -920,7 +927,7 @@ class PybulletWorld:
                 continue
             local = self._local.get(ob.name)
             if local is None:
-                local = self._local[ob.name] = [_link_triangles(link) for link in ob.model.links]
+                local = self._local[ob.name] = [self._link_triangles(link) for link in ob.model.links]
             frames = ob.model.link_transforms(pose_to_matrix(ob.pose), ob.joints)
             triangles += [t @ frame[:3, :3].T + frame[:3, 3] for t, frame in zip(local, frames) if len(t)]
         return np.concatenate(triangles) if triangles else np.zeros((0, 3, 3))
@@ -1181,14 +1188,6 @@ class PybulletWorld:
             return ob.name, ob.model.links[0].name
         ob, index = rec
         return ob.name, ob.model.links[index].name
-
-
-def _link_triangles(link) -> np.ndarray:
-    """(t, 3, 3) collision triangles of an obstacle link in its own frame."""
-    mesh = link_trimesh(link)
-    if mesh is None or not len(mesh.faces):
-        return np.zeros((0, 3, 3))
-    return np.asarray(mesh.vertices, float)[np.asarray(mesh.faces)]
 
 
 def _rigid(links, a: int, b: int) -> bool:

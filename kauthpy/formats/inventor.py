@@ -30,10 +30,8 @@ import numpy as np
 
 from kauthpy.errors import MeshError
 from kauthpy.formats.grammar import lalr_parser
-from kauthpy.interrupts import held
+from kauthpy.lazy import trimesh
 
-with held():                     # trimesh catches BaseException around its optional imports
-    import trimesh
 
 
 def _warn(message: str) -> None:
@@ -146,11 +144,11 @@ def shape_mesh(shape: Shape) -> trimesh.Trimesh:
     elif kind == "cylinder":
         mesh = trimesh.creation.cylinder(radius=abs(size[0]), height=abs(size[1]),
                                          sections=SEGMENTS)
-        mesh.apply_transform(_Z_TO_Y)
+        mesh.apply_transform(_z_to_y())
     elif kind == "cone":
         mesh = trimesh.creation.cone(radius=abs(size[0]), height=abs(size[1]), sections=SEGMENTS)
         mesh.apply_translation([0.0, 0.0, -abs(size[1]) / 2.0])
-        mesh.apply_transform(_Z_TO_Y)
+        mesh.apply_transform(_z_to_y())
     elif kind == "mesh":
         used, faces = np.unique(shape.faces, return_inverse=True)
         mesh = trimesh.Trimesh(shape.vertices[used], faces.reshape(-1, 3), process=False)
@@ -642,7 +640,12 @@ class _Fields:
 
 # -------------------------------------------------------------------------------- traversal
 
-_Z_TO_Y = trimesh.transformations.rotation_matrix(-math.pi / 2.0, [1.0, 0.0, 0.0])
+@lru_cache(maxsize=1)
+def _z_to_y() -> np.ndarray:
+    """Open Inventor's cylinder and cone axis (y) from trimesh's (z): -90 degrees about x."""
+    return trimesh.transformations.rotation_matrix(-math.pi / 2.0, [1.0, 0.0, 0.0])
+
+
 _UNITS = {"METERS": 1.0, "CENTIMETERS": 0.01, "MILLIMETERS": 0.001, "MICROMETERS": 1e-6,
           "MICRONS": 1e-6, "NANOMETERS": 1e-9, "ANGSTROMS": 1e-10, "KILOMETERS": 1000.0,
           "FEET": 0.3048, "INCHES": 0.0254, "POINTS": 0.0254 / 72.0, "YARDS": 0.9144,

@@ -19,10 +19,8 @@ from lxml import etree
 from kauthpy.errors import MeshError, MissingFileError
 from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere_mesh
 from kauthpy.formats.xmlio import MAX_NUMBER
-from kauthpy.interrupts import held
+from kauthpy.lazy import trimesh
 
-with held():                     # trimesh catches BaseException around its optional imports
-    import trimesh
 
 INVENTOR_SUFFIXES = (".iv", ".wrl")
 MAX_MESH_BYTES = 2 * 1024 ** 3            # a COLLADA file's XML is read whole, as pycollada reads it
@@ -34,7 +32,7 @@ SUPPORTED_SUFFIXES = INVENTOR_SUFFIXES + TRIMESH_SUFFIXES
 COLLADA_CONVENTION = "nodes"
 COLLADA_CONVENTIONS = ("nodes", "assimp", "z_up")
 
-Part = tuple[trimesh.Trimesh, tuple | None]  # (mesh, rgba in [0, 1] or None)
+Part = tuple["trimesh.Trimesh", "tuple | None"]  # (mesh, rgba in [0, 1] or None)
 
 
 def load_mesh(path, scale=(1.0, 1.0, 1.0), *, collada: str | None = None) -> trimesh.Trimesh:
