@@ -112,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
         f"processes, best of {args.repeat}; cold = an empty collision cache, warm = the cache the cold "
         "run left.", "",
         f"`import kauthpy.cli.main`: {start:.2f} s (every command pays it); the modules `check` and `plan` "
-        f"load (pybullet, OMPL, trimesh, scipy and kauthpy's world and planners): {stack:.2f} s"
+        f"load (pybullet, OMPL and kauthpy's world and planners; trimesh and scipy only when a mesh is read "
+        f"or pieces computed, kauthpy/lazy.py): {stack:.2f} s"
         + (" (PYTHONDONTWRITEBYTECODE is set here, so every process also compiles kauthpy's modules)"
            if os.environ.get("PYTHONDONTWRITEBYTECODE") else "") + ".", "",
         "| `kauthpy check` on | cold [s] | warm [s] |", "|---|---|---|", *rows, "",
@@ -120,8 +121,11 @@ def main(argv: list[str] | None = None) -> int:
         "connected part (327,680 of them); it now groups face indices and builds a mesh only for parts "
         "of at least 64 triangles. Since bc7f63b an obstacle's convex parts are kept on disk beside the "
         "robots' hulls: a warm run skips the welding, the parts and qhull (the sphere warm 10.5 -> 5.8 s, "
-        "the soup 7.4 -> 5.1 s, Tiago 3.1 -> 2.7 s); what is left warm is loading the mesh and building "
-        "pybullet's shapes.", ""])
+        "the soup 7.4 -> 5.1 s, Tiago 3.1 -> 2.7 s). "
+        "Since a19787c an obstacle's triangles are kept there too: a warm run reads no mesh file and "
+        "imports neither trimesh nor scipy (1.3 s of imports here; warm before -> after: UR5 1.84 -> 0.47"
+        " s, Tiago 2.68 -> 0.92 s, the sphere 5.82 -> 3.28 s, the soup 5.11 -> 2.38 s); what is left warm"
+        " is the imports above, building pybullet's shapes and the compiled checker's tables.", ""])
     return publish(HEADING, text, args.no_docs)
 
 

@@ -422,7 +422,9 @@ def _read_triangles(path: Path) -> Triangles | None:
             v, f = np.asarray(data["vertices"], np.float64), np.asarray(data["faces"], np.int64)
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
         return None
-    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or (f.size and not 0 <= f.min() <= f.max() < len(v)):
+    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or not np.isfinite(v).all():
+        return None
+    if f.size and not 0 <= f.min() <= f.max() < len(v):
         return None
     return Triangles(v, f)
 

@@ -1,0 +1,142 @@
+"""How long OMPL's RRT takes on the UR5 demo when it is given far more than the file's 1 s.
+
+    python benchmarks/rrt_tail.py [--seeds N] [--limit S] [--workers W] [--no-docs]
+
+`UR5/ur5_table.xml` names omplRRT (Range 0.02, Goal Bias 0.05) with `_Max Planning Time` 1 s;
+Kautham solves 16 of 20 seeds (docs/kautham-baseline.md) and kauthpy as many.  This script solves
+seeds 0..N-1 with the file's planner and parameters at Kautham's edge resolution, each with a time
+limit of S seconds (default 20) instead of 1, in W worker processes (default 2), and records the
+planner's own solve time and the states its tree holds.  It shows whether the seeds that miss the
+1 s are a matter of speed (they would solve a little later) or of the search (they stay unsolved
+for many times the states a solved seed needs).  Writes the section "## UR5 RRT: the seeds that
+miss" of docs/benchmarks.md and the plot docs/img/ur5_rrt_tail.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import statistics
+import sys
+import warnings
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+
+DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
+PROBLEM = "UR5/ur5_table.xml"
+HEADING = "## UR5 RRT: the seeds that miss"
+PLOT = ROOT / "docs" / "img" / "ur5_rrt_tail.png"
+FILE_LIMIT = 1.0          # the file's _Max Planning Time
+
+
+def runs(job: tuple[list[int], float]) -> list[dict]:
+    """Solve the given seeds (one loaded problem and world for all of them)."""
+    from kauthpy.collision.pybullet_world import PybulletWorld
+    from kauthpy.model.problem import load_problem
+    from kauthpy.motion.planner import solve
+    from kauthpy.planning import motion_problem, planner_params
+
+    seeds, limit = job
+    warnings.simplefilter("ignore")
+    problem = load_problem(DEMOS / PROBLEM)
+    out = []
+    with PybulletWorld(problem) as world:
+        mp = motion_problem(problem, world)
+        params = planner_params(problem)
+        for seed in seeds:
+            r = solve(mp, problem.planner.name, params, time_limit=limit, seed=seed, resolution="kautham")
+            out.append({"seed": seed, "solved": bool(r.solved), "time": float(r.solve_time),
+                        "states": int(r.num_states), "checks": int(r.collision_checks)})
+            print(f"seed {seed}: {'solved' if r.solved else 'not solved'} in {r.solve_time:.3f} s, "
+                  f"{r.num_states} states", flush=True)
+    return out
+
+
+def plot(rows: list[dict], limit: float) -> None:
+    """Share of seeds solved against the time allowed and against the states grown."""
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import NullFormatter
+
+    fig = Figure(figsize=(9, 3.6))
+    n = len(rows)
+    solved = sorted(rows, key=lambda r: r["time"])
+    for ax, key, label in ((fig.add_subplot(1, 2, 1), "time", "solve time [s]"),
+                           (fig.add_subplot(1, 2, 2), "states", "states in the tree")):
+        xs = sorted(r[key] for r in solved if r["solved"])
+        ax.step([xs[0]] + xs if xs else [], [0.0] + [(i + 1) / n for i in range(len(xs))] if xs else [],
+                where="post", color="C0")
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_ylim(0, 1)
+        ax.set_xlabel(label)
+        ax.set_ylabel("share of seeds solved")
+        ax.grid(alpha=0.3)
+        if key == "time":
+            ax.axvline(FILE_LIMIT, color="C3", ls="--", label="the file's 1 s")
+            ax.axvline(limit, color="0.5", ls=":", label=f"limit here, {limit:g} s")
+            ax.axhline(16 / 20, color="C2", ls="-.", label="Kautham, 16/20 in 1 s")
+            ax.legend(loc="lower right", fontsize=8)
+        else:
+            miss = [r["states"] for r in rows if not r["solved"]]
+            if miss:
+                ax.axvspan(min(miss), max(miss), color="C3", alpha=0.15,
+                           label=f"unsolved after {limit:g} s")
+                ax.legend(loc="lower right", fontsize=8)
+    fig.suptitle(f"{PROBLEM}: omplRRT, {n} seeds, Kautham's edge resolution")
+    fig.tight_layout()
+    PLOT.parent.mkdir(parents=True, exist_ok=True)
+    tmp = PLOT.with_name(PLOT.name + ".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    tmp.replace(PLOT)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seeds", type=int, default=60, help="seeds 0..N-1 (default 60)")
+    ap.add_argument("--limit", type=float, default=20.0, help="time limit per seed in seconds (default 20)")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    ap.add_argument("--no-docs", action="store_true", help="print only; leave docs/benchmarks.md alone")
+    args = ap.parse_args(argv)
+    if not (DEMOS / PROBLEM).is_file():
+        print(f"the Kautham demos are not in {DEMOS}", file=sys.stderr)
+        return 1
+    jobs = [(list(range(k, args.seeds, args.workers)), args.limit) for k in range(args.workers)]
+    with multiprocessing.get_context("spawn").Pool(args.workers) as pool:
+        rows = sorted((r for part in pool.map(runs, jobs) for r in part), key=lambda r: r["seed"])
+    n = len(rows)
+    within = [r for r in rows if r["solved"] and r["time"] <= FILE_LIMIT]
+    later = [r for r in rows if r["solved"] and r["time"] > FILE_LIMIT]
+    missed = [r for r in rows if not r["solved"]]
+    quick = [r["states"] for r in within]
+    tenfold = sum(1 for r in later if r["time"] <= 10 * FILE_LIMIT)
+    lines = [
+        HEADING, "",
+        f"Machine: {machine()}. Command: `{command_line('rrt_tail.py', argv)}` ({args.workers} worker "
+        "processes side by side, so the times are a loaded machine's). The file's omplRRT, Range 0.02, "
+        f"Goal Bias 0.05, Kautham's edge resolution, seeds 0..{args.seeds - 1}, each allowed "
+        f"{args.limit:g} s instead of the file's 1 s.", "",
+        f"* solved within the file's 1 s: **{len(within)} of {n}** ({len(within) / n:.0%}; Kautham 16 of 20, "
+        f"80 %); their trees held {min(quick, default=0):,}-{max(quick, default=0):,} states "
+        f"(median {statistics.median(quick) if quick else 0:,.0f})." if n else "* no runs",
+        f"* solved after the 1 s, within {args.limit:g} s: {len(later)} "
+        + ("(" + ", ".join(f"seed {r['seed']} after {r['time']:.1f} s, {r['states']:,} states" for r in later) + ")"
+           if later else ""),
+        f"* not solved in {args.limit:g} s: {len(missed)} "
+        + ("(" + ", ".join(f"seed {r['seed']}: {r['states']:,} states" for r in missed) + ")" if missed else ""),
+        "",
+        "A seed either finds the way down past the table's edge within a few thousand states or wanders "
+        f"above the table for tens of thousands: allowed {args.limit / FILE_LIMIT:g} times the file's second, "
+        f"{len(later)} more of {n} solve. The same RRT ten times faster would solve in 1 s what solves here "
+        f"within 10 s: {tenfold} more of {n}. This is why UR5 20/20 within the file's 1 s is not met "
+        "(README, Known gaps): the misses are the search's, not the collision checker's.",
+        "", f"![UR5 RRT solve times and tree sizes](img/{PLOT.name})", ""]
+    plot(rows, args.limit)
+    return publish(HEADING, "\n".join(lines), args.no_docs)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
