@@ -1,6 +1,6 @@
 """How long OMPL's RRT takes on the UR5 demo when it is given far more than the file's 1 s.
 
-    python benchmarks/rrt_tail.py [--seeds N] [--limit S] [--workers W] [--no-docs]
+    python benchmarks/rrt_tail.py [--seeds N] [--limit S] [--workers W] [--no-docs] [--plot PNG]
 
 `UR5/ur5_table.xml` names omplRRT (Range 0.02, Goal Bias 0.05) with `_Max Planning Time` 1 s;
 Kautham solves 16 of 20 seeds (docs/kautham-baseline.md) and kauthpy as many.  This script solves
@@ -9,7 +9,8 @@ limit of S seconds (default 20) instead of 1, in W worker processes (default 2),
 planner's own solve time and the states its tree holds.  It shows whether the seeds that miss the
 1 s are a matter of speed (they would solve a little later) or of the search (they stay unsolved
 for many times the states a solved seed needs).  Writes the section "## UR5 RRT: the seeds that
-miss" of docs/benchmarks.md and the plot docs/img/ur5_rrt_tail.png.
+miss" of docs/benchmarks.md and the plot docs/img/ur5_rrt_tail.png (with --no-docs, neither; the
+plot then only to --plot PNG).
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def runs(job: tuple[list[int], float]) -> list[dict]:
     return out
 
 
-def plot(rows: list[dict], limit: float) -> None:
+def plot(rows: list[dict], limit: float, where: Path) -> None:
     """Share of seeds solved against the time allowed and against the states grown."""
     from matplotlib.figure import Figure
     from matplotlib.ticker import NullFormatter
@@ -88,10 +89,10 @@ def plot(rows: list[dict], limit: float) -> None:
                 ax.legend(loc="lower right", fontsize=8)
     fig.suptitle(f"{PROBLEM}: omplRRT, {n} seeds, Kautham's edge resolution")
     fig.tight_layout()
-    PLOT.parent.mkdir(parents=True, exist_ok=True)
-    tmp = PLOT.with_name(PLOT.name + ".tmp.png")
+    where.parent.mkdir(parents=True, exist_ok=True)
+    tmp = where.with_name(where.name + ".tmp.png")
     fig.savefig(tmp, dpi=110)
-    tmp.replace(PLOT)
+    tmp.replace(where)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -99,7 +100,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=60, help="seeds 0..N-1 (default 60)")
     ap.add_argument("--limit", type=float, default=20.0, help="time limit per seed in seconds (default 20)")
     ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    ap.add_argument("--no-docs", action="store_true", help="print only; leave docs/benchmarks.md alone")
+    ap.add_argument("--no-docs", action="store_true",
+                    help="print only; leave docs/benchmarks.md and docs/img alone")
+    ap.add_argument("--plot", type=Path, default=None, metavar="PNG",
+                    help=f"write the plot here (default: {PLOT.relative_to(ROOT)}, none with --no-docs)")
     args = ap.parse_args(argv)
     if not (DEMOS / PROBLEM).is_file():
         print(f"the Kautham demos are not in {DEMOS}", file=sys.stderr)
@@ -134,7 +138,9 @@ def main(argv: list[str] | None = None) -> int:
         f"within 10 s: {tenfold} more of {n}. This is why UR5 20/20 within the file's 1 s is not met "
         "(README, Known gaps): the misses are the search's, not the collision checker's.",
         "", f"![UR5 RRT solve times and tree sizes](img/{PLOT.name})", ""]
-    plot(rows, args.limit)
+    where = args.plot if args.plot is not None else None if args.no_docs else PLOT
+    if where is not None:
+        plot(rows, args.limit, where)
     return publish(HEADING, "\n".join(lines), args.no_docs)
 
 

@@ -127,6 +127,25 @@ def root_tag(path: str | Path) -> str:
         raise
 
 
+def _served(registry, arities) -> list[str]:
+    """'action (FILE, origin)' per PDDL action a plugin serves (every plugin without a domain); an
+    action whose overriding file is broken names that file, as solve would fail on it."""
+    from .formats.tampconfig_xml import action_key
+    from .tamp.actions import ActionPluginError
+
+    names = {action_key(k): k for k in arities} if arities is not None else {p.key: p.name for p in registry.plugins}
+    out = []
+    for key, name in names.items():
+        try:
+            p = registry.get(name)
+        except ActionPluginError as e:
+            if registry.find(name) is not None or any(err.key == key for err in registry.errors):
+                out.append(f"{name} ({Path(e.file).name if e.file else 'a plugin file'} failed to load)")
+            continue
+        out.append(f"{name} ({p.file.name}, {p.origin})")
+    return out
+
+
 def check_file(path: str | Path, models: tuple = (), actions_dirs: tuple = ()) -> CheckReport:
     """check_problem, check_tampconfig_file, check_benchmark_file or check_task_file, by the root tag."""
     kind = root_tag(path)
@@ -226,10 +245,7 @@ def check_tampconfig_file(path: str | Path, models: tuple = (), actions_dirs: tu
         report.errors.append(e)
         registry = None
     if registry is not None:
-        served = [p for p in registry.plugins if arities is None or p.key in
-                  {k.replace("_", "").replace("-", "").casefold() for k in arities}]
-        report.summary.append("plugins: " + (", ".join(f"{p.name} ({p.file.name}, {p.origin})" for p in served)
-                                             or "none"))
+        report.summary.append("plugins: " + (", ".join(_served(registry, arities)) or "none"))
         where = None if domain is None else {a.name: (domain.file, a.line) for a in domain.actions}
         for issue in check_actions(registry, cfg, arities, where):
             (report.errors.append(_issue_error(issue)) if issue.level == "error"

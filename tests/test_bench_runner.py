@@ -320,3 +320,22 @@ def test_console_files_are_numbered_as_the_plots_are(tmp_path):
     out = run_benchmark(plan, tmp_path / "o", seed=1, runner=FakeRuns(), save_console=True)
     names = sorted(p.name for p in (tmp_path / "o" / "console").iterdir())
     assert names == ["e1_c1_r0.txt", "e1_c1_r1.txt", "e1_c2_r0.txt", "e1_c2_r1.txt"] and out.ran == 4
+
+
+def test_console_output_is_kept_for_the_experiments_that_ask_and_holds_ompls_messages(tmp_path):
+    """saveConsoleOutput is per <Benchmark>: only that experiment's runs get console files, and a file
+    holds what OMPL said about the run (as OMPL's benchmark keeps it), not an empty file."""
+    one = bench_file(tmp_path, runs=1, ranges="0.1").read_text()
+    body = one.split("?>", 1)[1]
+    saving = body.replace('<Parameter Name="filename" Value="doorway.log"/>',
+                          '<Parameter Name="filename" Value="a.log"/>\n  '
+                          '<Parameter Name="saveConsoleOutput" Value="true"/>')
+    quiet = body.replace('Name="doorway"', 'Name="quiet"').replace('Value="doorway.log"', 'Value="b.log"')
+    bench = tmp_path / "two.xml"
+    bench.write_text('<?xml version="1.0"?>' + saving + quiet)
+    out = run_benchmark(plan_benchmark(bench), tmp_path / "o", seed=1)
+    files = sorted((tmp_path / "o" / "console").iterdir())
+    assert out.ran == 2 and [f.name for f in files] == ["e1_c1_r0.txt"]
+    text = files[0].read_text()
+    assert "kauthpy benchmark run: experiment 1, configuration 1, run 0" in text
+    assert "RRTConnect" in text and "Created" in text, text

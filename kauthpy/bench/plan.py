@@ -80,6 +80,7 @@ class Job:
     seed: int
     time_limit: float
     max_mem: float
+    console: bool = False      # keep the run's console output (its experiment's saveConsoleOutput)
 
     @property
     def key(self) -> tuple[int, int, int]:
@@ -239,7 +240,7 @@ def jobs_of(plan: BenchmarkPlan, seed: int) -> list[Job]:
         for ci, c in enumerate(e.configs):
             for r in range(e.spec.run_count):
                 out.append(Job(ei, ci, r, derive_seed(seed, ei, c.name, r), e.spec.max_time,
-                               e.spec.max_mem))
+                               e.spec.max_mem, bool(e.spec.save_console_output)))
     return out
 
 

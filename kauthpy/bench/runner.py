@@ -13,6 +13,7 @@ database at once, so Ctrl-C or a crash keeps every finished run and the same com
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import fcntl
 import os
 import platform
@@ -361,6 +362,8 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
              for j in jobs_of(plan, seed)}
     done = store.finished()
     todo = [j for j in jobs_of(plan, seed) if (j.experiment, names[(j.experiment, j.config)], j.run) not in done]
+    if save_console is not None:            # the caller's choice for every experiment
+        todo = [dataclasses.replace(j, console=bool(save_console)) for j in todo]
     total = plan.total_runs()
     if zygote is not None and not todo:
         zygote.close()

@@ -133,6 +133,11 @@ def _run_in_child(runner, ctx, job: Job, results: Connection, console: str | Non
     os.dup2(fd, 1)
     os.dup2(fd, 2)
     os.close(fd)
+    if console:                     # what OMPL says about the run, as its benchmark's console files hold
+        from ..motion.planner import show_ompl_messages
+        show_ompl_messages(True)
+        print(f"kauthpy benchmark run: experiment {job.experiment + 1}, configuration {job.config + 1}, "
+              f"run {job.run}, seed {job.seed}", flush=True)
     warnings.simplefilter("ignore")
     rss0 = _rss_mb()
     t0 = time.perf_counter()
@@ -205,7 +210,7 @@ class _Forker:
                 except (EOFError, OSError):
                     os._exit(0)
                 console = None
-                if self.console_dir:
+                if self.console_dir and job.console:
                     console = os.path.join(self.console_dir,
                                            f"e{job.experiment + 1}_c{job.config + 1}_r{job.run}.txt")
                 _run_in_child(self.runner, self.ctx, job, results, console)

@@ -9,6 +9,7 @@ import os
 import pkgutil
 import sys
 import threading
+import traceback
 import warnings
 
 from .. import __version__
@@ -16,21 +17,36 @@ from ..errors import KauthpyError
 from . import commands
 from .signals import catch_termination, stopped
 
+VERBOSE = "on an error, print the traceback too (the exit code stays the same)"
+
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subparser per module in kauthpy.cli.commands."""
     parser = argparse.ArgumentParser(prog="kauthpy", description="Task-and-motion planning on "
-                                     "Kautham's file formats.")
+                                     "Kautham's file formats.", allow_abbrev=False)
     parser.add_argument("--version", action="version", version=f"kauthpy {__version__}")
-    parser.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+    parser.add_argument("-v", "--verbose", action="store_true", help=VERBOSE)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
         mod = importlib.import_module(f"{commands.__name__}.{info.name}")
         doc = (mod.__doc__ or "").strip()
-        p = sub.add_parser(info.name, help=doc.splitlines()[0] if doc else None, description=doc)
+        p = sub.add_parser(info.name, help=doc.splitlines()[0] if doc else None, description=doc,
+                           allow_abbrev=False)
         mod.add_arguments(p)
+        # also after the command; SUPPRESS keeps a -v given before it
+        p.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS, help=VERBOSE)
         p.set_defaults(handler=mod.run)
+    parser.commands = sub.choices          # name -> subparser, for errors in its own usage
     return parser
+
+
+def parse(parser: argparse.ArgumentParser, argv: list[str] | None) -> argparse.Namespace:
+    """parse_args, with an unknown option reported in its command's usage (not the top level's)."""
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        owner = parser.commands.get(getattr(args, "command", None) or "", parser)
+        owner.error(f"unrecognized arguments: {' '.join(extra)}")
+    return args
 
 
 def _say(line: str) -> None:
@@ -39,6 +55,15 @@ def _say(line: str) -> None:
         print(line, file=sys.stderr)
     except (OSError, ValueError):
         pass
+
+
+def _traceback(args) -> None:
+    """With -v, the traceback of the exception being handled, on stderr."""
+    if getattr(args, "verbose", False):
+        try:
+            traceback.print_exc()
+        except (OSError, ValueError):
+            pass
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):
@@ -62,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
         if getattr(sys, name) is None:             # started with it closed (`>&-`): its text goes nowhere
             setattr(sys, name, open(os.devnull, "w"))
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parse(parser, argv)
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
@@ -70,8 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.handler(args) or 0)
     except KauthpyError as exc:
-        if args.verbose:
-            raise
+        _traceback(args)
         _say(f"error: {exc}")
         _json_error(args, exc.exit_code, str(exc), exc.file, exc.line, exc.element)
         return exc.exit_code
@@ -86,16 +110,16 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return 141
     except OSError as exc:             # the system refused a file (a name too long, no space left): named
-        if args.verbose:
-            raise
+        _traceback(args)
         where = f"{exc.filename}: " if exc.filename else ""
         _say(f"error: {where}{exc.strerror or exc}")
         _json_error(args, 2, f"{where}{exc.strerror or exc}", exc.filename, None, None)
         return 2
     except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
-        if args.verbose:
-            raise
-        _say(f"internal error: {type(exc).__name__}: {exc} (run with -v for the traceback and please report it)")
+        _traceback(args)
+        message = f"internal error: {type(exc).__name__}: {exc}"
+        _say(f"{message} (run with -v for the traceback and please report it)")
+        _json_error(args, 3, message, None, None, None)
         return 3
 
 

@@ -352,7 +352,8 @@ class TampConfigSpec:
                 + ", and the attribute order alone does not say which is meant; pass the PDDL domain's "
                 "parameter names (find_entry(step, param_names=...)) or list the attributes in "
                 "parameter order", file=str(self.file), element="Actions")
-        raise EntryMatchError(self._nearest_message(name, args, rev is not None),
+        tried_reverse = rev is not None and any(e.is_move_like for e, _ in ordered)
+        raise EntryMatchError(self._nearest_message(name, args, tried_reverse),
                               file=str(self.file), element="Actions")
 
     def _nearest_message(self, name: str, args: tuple[str, ...], tried_reverse: bool) -> str:

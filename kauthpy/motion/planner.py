@@ -48,6 +48,15 @@ _STATUS = {
 }
 
 
+_messages = {"level": ou.LOG_WARN}     # OMPL's log level while a planner runs
+
+
+def show_ompl_messages(on: bool) -> None:
+    """Let OMPL's own messages (LOG_INFO: planner start, states created, solution found) through while
+    planners run in this process (a benchmark run saving its console output), or only its warnings."""
+    _messages["level"] = ou.LOG_INFO if on else ou.LOG_WARN
+
+
 @contextlib.contextmanager
 def ompl_log_level(level):
     """Temporarily change OMPL's global log level."""
@@ -212,7 +221,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
             return MotionResult(status=status, solve_time=0.0, notes=tuple(notes + [f"{label} conf {reason}"]),
                                 collision_checks=0, **common)
 
-    with ompl_log_level(ou.LOG_WARN):
+    with ompl_log_level(_messages["level"]):
         return _run(problem, entry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
                     notes, common, reduction)
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
+from ompl import util as ou
 
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.samplers import StateSampler, ValidSampler
@@ -72,8 +73,12 @@ class PyPlanner(ob.Planner):
         raise NotImplementedError
 
     def solve(self, ptc):
+        name = self.planner_name
+        ou.OMPL_INFORM(f"{name}: Starting planning (kauthpy's port of OMPL's {name})")
         out = self.plan(ptc)
         self.outcome = out
+        found = {EXACT: "an exact solution", APPROXIMATE: "an approximate solution"}.get(out.status, "no solution")
+        ou.OMPL_INFORM(f"{name}: Created {out.num_states} states; {found}")
         if out.path is not None and out.status in (EXACT, APPROXIMATE):
             osp = self.ctx.osp
             path = og.PathGeometric(osp.si)

@@ -448,7 +448,8 @@ def check_actions(registry: ActionRegistry, config: TampConfigSpec | None = None
         if key in domain_keys:
             arity = domain_keys[key][1]
             if arity is not None and len(e.attributes) != arity:
-                issues.append(Issue.error(f"{e.label()} has {len(e.attributes)} attributes but the PDDL "
+                n = len(e.attributes)
+                issues.append(Issue.error(f"{e.label()} has {n} attribute{'' if n == 1 else 's'} but the PDDL "
                                           f"action {domain_keys[key][0]} takes {arity} parameters",
                                           file=e.file, line=e.line, element=e.tag))
         elif domain is not None:

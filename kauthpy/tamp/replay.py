@@ -121,8 +121,9 @@ class ReplayReport:
     def summary(self) -> str:
         """One line: verdict, blocks, Confs and samples checked."""
         confs = sum(b.confs for b in self.blocks)
-        verdict = "valid" if self.ok else f"INVALID ({len(self.errors)} error(s))"
-        return (f"{verdict}: {len(self.blocks)} blocks, {confs} Confs, {self.samples} configurations "
+        n, b = len(self.errors), len(self.blocks)
+        verdict = "valid" if self.ok else f"INVALID ({n} error{'' if n == 1 else 's'})"
+        return (f"{verdict}: {b} block{'' if b == 1 else 's'}, {confs} Confs, {self.samples} configurations "
                 f"checked at the {self.resolution} resolution in {self.time:.2f} s")
 
     def to_dict(self) -> dict:

@@ -1,14 +1,16 @@
 """Plan a tampconfig's task and every action's motions, and write the Kautham task file.
 
 Reads the tampconfig and every file it names, plans the PDDL task (the plan is validated against the
-domain), refines each step with its action plugin (actions/ beside the tampconfig, --actions folders,
-the built-ins), backtracks and replans when a step cannot be refined, re-validates every block, and
+domain), refines each step with its action plugin (searched in the --actions folders, then actions/
+beside the tampconfig, then the built-ins), backtracks and replans when a step cannot be refined, re-validates every block, and
 only then writes the task file (atomically; nothing is written on failure). Exit 0 when solved, 1 when
 no refinable plan exists within the budgets, 2 on bad input.
 """
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import os
 import sys
 from pathlib import Path
@@ -101,6 +103,34 @@ def print_summary(result, out=None) -> None:
             print(f"  warning: {w}", file=out)
 
 
+class _StepLine(logging.Handler):
+    """An action plugin's ctx.log message, printed under the step being refined."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            level = "" if record.levelno < logging.WARNING else f"{record.levelname.lower()}: "
+            print(f"      {level}{record.getMessage()}", flush=True)
+        except Exception:       # a message that does not format, or stdout gone: not the solve's failure
+            self.handleError(record)
+
+
+@contextlib.contextmanager
+def plugin_messages(show: bool):
+    """While solving, print the plugins' ctx.log messages from INFO up (show), else leave logging alone."""
+    if not show:
+        yield
+        return
+    logger = logging.getLogger("kauthpy.actions")
+    handler, level = _StepLine(logging.INFO), logger.level
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
+
+
 def run(args) -> int:
     from ...formats.taskfile_xml import write_taskfile
     from ...tamp.pipeline import solve_tamp
@@ -108,11 +138,12 @@ def run(args) -> int:
     out = _check_args(args)
     target = None if out is None else Path(os.path.abspath(out))    # fixed now, whatever a plugin does to cwd
     quiet = args.quiet or args.json
-    result = solve_tamp(args.tampconfig, planner=args.planner, seed=args.seed, actions_dirs=tuple(args.actions),
-                        time_budget=args.budget, replan_budget=args.replans, time_limit=args.time,
-                        models=tuple(args.models), resolution=args.resolution, allow_jumps=args.allow_jumps,
-                        params=parse_params(args.param),
-                        on_event=(lambda m: None) if quiet else (lambda m: print(m, flush=True)))
+    with plugin_messages(not quiet):
+        result = solve_tamp(args.tampconfig, planner=args.planner, seed=args.seed,
+                            actions_dirs=tuple(args.actions), time_budget=args.budget, replan_budget=args.replans,
+                            time_limit=args.time, models=tuple(args.models), resolution=args.resolution,
+                            allow_jumps=args.allow_jumps, params=parse_params(args.param),
+                            on_event=(lambda m: None) if quiet else (lambda m: print(m, flush=True)))
     written = None
     if result.solved and out is not None:
         write_taskfile(target, result.task, force=args.force)

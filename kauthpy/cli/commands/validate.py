@@ -47,7 +47,7 @@ def run(args) -> int:
     elif misfit is None:
         for b in report.blocks:
             held = f" {', '.join(b.objects)}" if b.objects else ""
-            status = "ok" if b.errors == 0 else f"{b.errors} invalid"
+            status = "ok" if b.errors == 0 else f"{b.errors} failed"
             print(f"block {b.index + 1:3d}  {b.kind + held:<28s} {b.confs:5d} Confs  {b.samples:6d} checked  {status}")
         for w in report.warnings:
             print(f"warning: {w}")
