@@ -1,10 +1,16 @@
-"""Fixtures shared by the test modules that plan on Kautham's demos (../shared, skipped without it)."""
+"""Fixtures shared by the test modules (corpus problems from ../shared, skipped without it; the cache)."""
 
 from __future__ import annotations
 
 import pytest
 
 from corpus import DEMOS, MODELS
+
+
+@pytest.fixture(autouse=True)
+def _cache_from_xdg(monkeypatch):
+    """Tests choose kauthpy's cache with XDG_CACHE_HOME: a KAUTHPY_CACHE of the caller's would win."""
+    monkeypatch.delenv("KAUTHPY_CACHE", raising=False)
 
 
 @pytest.fixture(scope="module")
