@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import math
 import numbers
-
 from pathlib import Path
 
 import numpy as np
 
-from .errors import KauthpyError, QueryError
+from .errors import ControlError, KauthpyError, MissingFileError, QueryError
+from .fileio import MISSING, path_kind
 from .model.se3 import axis_angle_from_quat, axis_angle_quat
 from .motion.params import MAX_TIME
 
@@ -35,12 +35,19 @@ class Kautham:
         models = (models,) if isinstance(models, (str, Path)) else models
         if not isinstance(models, (tuple, list)) or not all(isinstance(m, (str, Path)) for m in models):
             raise KauthpyError(f"open_problem: models must be folder paths, found {models!r}")
+        for m in models:
+            kind = path_kind(m)
+            if kind != "a directory":
+                what = "not found" if kind == MISSING else f"not a folder ({kind or 'a file'})"
+                raise MissingFileError(f"open_problem: models folder {what}", file=str(m))
+        problem = load_problem(path, tuple(models))         # a failed open keeps the open problem
+        world = PybulletWorld(problem)
         self.close_problem()
-        self.problem = load_problem(path, tuple(models))
-        self.world = PybulletWorld(self.problem)
-        self.planner = self.problem.planner.name
+        self.problem, self.world = problem, world
+        self.planner = problem.planner.name
         self.params = {}
-        return self.problem
+        world.set_conf(problem.conf(problem.init))          # the robots stand at the query's init
+        return problem
 
     @property
     def problem_opened(self) -> bool:
@@ -61,37 +68,77 @@ class Kautham:
     def _need(self):
         if self.problem is None:
             raise KauthpyError("no problem is open; call open_problem() first")
+        if self.world is None or self.world.closed:
+            raise KauthpyError("the problem's collision world was closed; call open_problem() again")
         return self.problem
 
+    def _changed(self) -> None:
+        """The query, scene or planner changed: the last solution no longer answers it."""
+        self.outcome = None
+
     # -- queries and controls ----------------------------------------------------------------
+    def _valid_controls(self, c, what: str) -> np.ndarray | None:
+        """The checked control vector c, or None when its configuration collides or is undefined."""
+        rc = self.problem.robot_controls
+        c = rc.check(c, what)
+        if rc.undefined(c) is not None:
+            raise ControlError(f"{what}: {rc.undefined(c)}", file=rc.file)
+        return c if self.world.is_valid(rc.conf(c)) else None
+
     def set_query(self, init, goal) -> bool:
         """Set init and goal control vectors; False (nothing changed) if either is in collision."""
         p = self._need()
-        rc = p.robot_controls
-        i, g = rc.check(init, "init"), rc.check(goal, "goal")
-        if not (self.world.is_valid(rc.conf(i)) and self.world.is_valid(rc.conf(g))):
+        i, g = self._valid_controls(init, "init"), self._valid_controls(goal, "goal")
+        if i is None or g is None:
             return False
         p.init, p.goal = i, g
+        self._changed()
         return True
 
     def set_init(self, init) -> bool:
-        """Replace the init control vector (collision-checked)."""
-        return self.set_query(init, self._need().goal)
+        """Replace the init control vector; False (nothing changed) if it is in collision."""
+        p = self._need()
+        i = self._valid_controls(init, "init")
+        if i is None:
+            return False
+        p.init = i
+        self._changed()
+        return True
 
     def set_goal(self, goal) -> bool:
-        """Replace the goal control vector (collision-checked)."""
-        return self.set_query(self._need().init, goal)
+        """Replace the goal control vector; False (nothing changed) if it is in collision."""
+        p = self._need()
+        g = self._valid_controls(goal, "goal")
+        if g is None:
+            return False
+        p.goal = g
+        self._changed()
+        return True
 
     def set_robot_controls(self, file: str | Path, init=None, goal=None) -> bool:
-        """Load another robot control file (searched like the problem's), then set the query."""
+        """Load another robot control file (searched like the problem's) with a query in it: both init and
+        goal (collision-checked; False and nothing changed if either collides), or neither (the query is
+        then 0.5 in every control until set_query). A file that does not fit changes nothing either."""
         p = self._need()
         if not isinstance(file, (str, Path)):
             raise KauthpyError(f"set_robot_controls: a control file path expected, found {file!r}")
-        p.set_robot_controls(file)
-        if init is None or goal is None:
-            p.init = p.goal = np.full(p.robot_controls.size, 0.5)
-            return True
-        return self.set_query(init, goal)
+        if (init is None) != (goal is None):
+            raise KauthpyError("set_robot_controls: give both init and goal, or neither")
+        before = p.robot_controls, p.init, p.goal
+        try:
+            p.set_robot_controls(file)
+            if init is None:
+                p.init = p.goal = np.full(p.robot_controls.size, 0.5)
+                ok = True
+            else:
+                ok = self.set_query(init, goal)
+        except BaseException:
+            p.robot_controls, p.init, p.goal = before
+            raise
+        if not ok:
+            p.robot_controls, p.init, p.goal = before
+        self._changed()
+        return ok
 
     def control_names(self) -> list[str]:
         """Names of the current robot controls."""
@@ -111,12 +158,15 @@ class Kautham:
         return report.collision_free, report
 
     def connect(self, c1, c2) -> bool:
-        """True if the straight segment between two control vectors is collision-free."""
+        """True if the straight segment between two control vectors is collision-free (ends included)."""
         from .motion.validate import validate_path
         from .planning import motion_problem
 
         p = self._need()
-        mp = motion_problem(p, self.world, c1, c2)
+        a, b = self._valid_controls(c1, "c1"), self._valid_controls(c2, "c2")
+        if a is None or b is None:
+            return False
+        mp = motion_problem(p, self.world, a, b)
         return not validate_path(mp, np.stack([mp.init, mp.goal]), None)
 
     # -- planner ----------------------------------------------------------------------------
@@ -128,6 +178,7 @@ class Kautham:
             raise KauthpyError(f"set_planner: a planner name expected (e.g. 'omplRRTConnect'), found {name!r}")
         get_planner(name)
         self.planner, self.params = name, {}
+        self._changed()
 
     def set_planner_parameter(self, key: str, value) -> None:
         """Set one planner parameter by its Kautham key (validated now)."""
@@ -135,29 +186,42 @@ class Kautham:
 
         if not isinstance(key, str) or not key.strip():
             raise KauthpyError(f"set_planner_parameter: a parameter name expected (e.g. 'Range'), found {key!r}")
-        trial = dict(self.params)
+        if self.planner is None:
+            raise KauthpyError("set_planner_parameter: no planner yet; open a problem or call set_planner() first")
+
+        def plain(k: str) -> str:
+            return k.strip().lstrip("_").strip()
+
+        # one value per parameter: "Range", "_Range" and " Range" are the same key; the last set wins
+        trial = {k: v for k, v in self.params.items() if plain(k) != plain(key)}
         trial[key] = str(value)
         resolve_params(self.planner, trial, strict=True)
         self.params = trial
+        self._changed()
 
     def solve(self, time_limit: float | None = None, seed: int | None = None) -> bool:
         """Plan the current query; True if an exact, re-validated path was found."""
         from .planning import plan
 
         p = self._need()
-        if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, (int, float))
+        if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, numbers.Real)
                                        or not 0 < time_limit <= MAX_TIME):
             raise KauthpyError(f"solve: time_limit must be seconds in (0, {MAX_TIME:g}], found {time_limit!r}")
+        self._changed()                                   # a solve that raises leaves no old answer
         # plan() starts from the file's parameters for the file's planner, from defaults for another
-        self.outcome = plan(p, planner=self.planner, params=dict(self.params) or None, time_limit=time_limit,
-                            seed=seed, world=self.world, init_controls=p.init, goal_controls=p.goal)
+        try:
+            self.outcome = plan(p, planner=self.planner, params=dict(self.params) or None,
+                                time_limit=None if time_limit is None else float(time_limit), seed=seed,
+                                world=self.world, init_controls=p.init, goal_controls=p.goal)
+        finally:
+            self.world.set_conf(p.conf(p.init))           # the robots back at the query's init
         return self.outcome.solved
 
     def get_path(self) -> np.ndarray:
         """The last solution as an (m, d) array of Conf rows."""
         if self.outcome is None or not self.outcome.solved:
-            raise QueryError("no solved path; call solve() first")
-        return np.asarray(self.outcome.result.path)
+            raise QueryError("no solved path for the current query and scene; call solve() first")
+        return np.array(self.outcome.result.path, dtype=float)       # a copy: the caller's to change
 
     def get_last_plan_computation_time(self) -> float:
         """Seconds spent in the planner's solve call."""
@@ -174,12 +238,13 @@ class Kautham:
             if isinstance(pose, (str, bytes)):
                 raise TypeError
             values = [float(v) for v in pose]
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise KauthpyError(f"an obstacle pose is 7 numbers x y z ax ay az angle, found {pose!r}") from None
         if len(values) != 7 or not all(math.isfinite(v) for v in values):
             raise KauthpyError(f"an obstacle pose is 7 finite numbers x y z ax ay az angle, found {pose!r}")
         x, y, z, ax, ay, az, th = values
         self.world.set_obstacle_pose(name, np.concatenate([[x, y, z], axis_angle_quat(ax, ay, az, th)]))
+        self._changed()
 
     def get_obstacle_pos(self, name: str) -> np.ndarray:
         """An obstacle's pose as x y z ax ay az θ."""
@@ -198,11 +263,13 @@ class Kautham:
         if li < 0 or li >= len(p.robots[ri].model.links):
             raise KauthpyError(f"robot '{p.robots[ri].name}' has no link {link!r}")
         self.world.attach(obstacle, ri, li)
+        self._changed()
 
     def detach_obstacle(self, obstacle: str) -> None:
         """Detach a held obstacle; it stays where it is."""
         self._need()
         self.world.detach(_obstacle(obstacle))
+        self._changed()
 
 
 def _obstacle(name) -> str:

@@ -62,6 +62,9 @@ class FakeMotion:
     def ik(self, robot, link, pose):
         return None
 
+    def controls_at(self, control_file):
+        return (0.5,) * 6               # where the robot is, in any 6-control set
+
     def set_control_file(self, path):
         self.control_file = path
 
@@ -431,7 +434,8 @@ def doc_blocks(lang: str) -> list[str]:
 
 def test_docs_wipe_table_example_works_as_written(tmp_path):
     code = next(b for b in doc_blocks("python") if b.startswith('"""WIPE_TABLE'))
-    entry = next(b for b in doc_blocks("xml") if b.startswith("<Wipe_table"))
+    entry = next(b for b in doc_blocks("xml") if b.startswith("<Wipe_table")).replace(
+        "../../controls/madar_left_arm_table1.cntr", "controls/bar_arm.cntr")     # this scene's arm set
     pddl = next(b for b in doc_blocks("lisp") if "wipe_table" in b)
     assert ":parameters (?r - robot ?t - location)" in pddl
     cfg_text = BAR.read_text().replace("<Actions>", "<Actions>\n" + entry)
@@ -451,13 +455,15 @@ def test_docs_wipe_table_example_works_as_written(tmp_path):
     motion = FakeMotion()
     ctx = context(("wipe_table", "MADAR", "TABLE1"), motion=motion, config=cfg, param_names=("r", "t"))
     (r,) = list(run_plugin(reg.get("wipe_table"), ctx))
-    assert r.status is ActionStatus.REFINED and [s.kind for s in r.segments] == ["Transit", "Transit"]
-    assert [c["goal"] for c in motion.calls] == [(0.40, 0.50, 0.20, 0.5, 0.6, 0.7),
-                                                 (0.35, 0.42, 0.27, 0.5, 0.7, 0.7)]
+    assert r.status is ActionStatus.REFINED and [s.kind for s in r.segments] == ["Transit"] * 4
+    assert [c["goal"] for c in motion.calls] == [(0.45, 0.58, 0.13, 0.5, 0.5, 0.7),   # from where it is,
+                                                 (0.40, 0.50, 0.20, 0.5, 0.6, 0.7),   # along the waypoints
+                                                 (0.35, 0.42, 0.27, 0.5, 0.7, 0.7),
+                                                 (0.5,) * 6]                          # and back
     ctx = context(("wipe_table", "MADAR", "TABLE1"), config=cfg,
                   motion=FakeMotion(blocked=[(0.35, 0.42, 0.27, 0.5, 0.7, 0.7)]))
     r = first(reg.get("wipe_table"), ctx)
-    assert r.status is ActionStatus.NO_MOTION and "waypoint 2 -> 3" in r.message
+    assert r.status is ActionStatus.NO_MOTION and "leg 3 of 4" in r.message
     # a waypoint row that does not fit the control file is found by the plugin's check
     bad = cfg_text.replace("0.40 0.50 0.20 0.5 0.6 0.7", "0.40 0.50 0.20 0.5 0.6")
     tmp_cfg.write_text(bad.replace('<directory name="/tests/data/tamp_bar/"/>',

@@ -387,7 +387,7 @@ def test_no_control_at_all(tmp_path):
 @pytest.mark.parametrize("bad, words", [
     ([0.5], "expected 2"), ([0.5, 0.5, 0.5], "expected 2"), ([0.5, np.nan], "finite"),
     ([0.5, np.inf], "finite"), ([0.5, 1.0000001], "outside"), ([-1e-9, 0.5], "outside"),
-    (["a", "b"], "expected 2"), ([[0.5], [0.5, 0.2]], "expected 2"), (None, ""),
+    (["a", "b"], "a vector of 2 real numbers"), ([[0.5], [0.5, 0.2]], "a vector of 2 real numbers"), (None, ""),
 ])
 def test_control_vector_through_the_api(tmp_path, bad, words):
     files = scene(tmp_path)

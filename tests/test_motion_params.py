@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import warnings
 
+import re
+
 import pytest
 from ompl import base as ob
 from ompl import geometric as og
@@ -94,6 +96,18 @@ def test_keys_with_and_without_underscore():
 def test_bad_values_name_key_value_and_range(key, value, pattern):
     with pytest.raises(PlannerError, match=pattern):
         resolve_params("omplRRT", {key: value})
+
+
+@pytest.mark.parametrize("planner,key,value", [
+    ("omplBITstar", "Samples Per Batch", 100_000),   # one batch runs whole: minutes past a 1 s limit
+    ("omplBITstar", "Samples Per Batch", 2 ** 40),   # beyond OMPL's unsigned int (was a raw TypeError)
+    ("omplFMT", "Num Samples", 2 ** 33),
+    ("omplBKPIECE", "BorderFraction", 1e-300),       # OMPL refuses less than machine epsilon (was a RuntimeError)
+    ("omplPRM", "MaxNearestNeighbors", 2 ** 40),
+])
+def test_values_ompl_would_refuse_or_never_finish_are_refused_first(planner, key, value):
+    with pytest.raises(PlannerError, match=re.escape(f"'{key}'")):
+        resolve_params(planner, {key: value})
 
 
 def test_integer_and_boolean_kinds():

@@ -110,8 +110,9 @@ def test_calls_before_open_and_bad_paths(tmp_path):
         with pytest.raises(KauthpyError, match=words):
             k.open_problem(path, models=models)
     here = os.getcwd()
-    k.open_problem(EXAMPLE, models=("/m\0", "/" + "m" * 300))          # folders no file can be in: unused
-    k.close_problem()
+    for models in (("/m\0",), ("/" + "m" * 300,), (str(tmp_path / "none"),)):   # no such folder: said, as --models
+        with pytest.raises(KauthpyError, match="models folder not"):
+            k.open_problem(EXAMPLE, models=models)
     k.open_problem(EXAMPLE, models=str(EXAMPLE.parent / "models"))     # one folder given as a string
     assert k.problem_opened and os.getcwd() == here
     k.close_problem()
@@ -128,3 +129,80 @@ def test_a_planner_parameter_set_for_the_files_own_planner_is_used(k):
     k.set_planner_parameter("Range", 0.01)
     assert k.solve(seed=3) and k.outcome.result.params["Range"] == 0.01
     assert not np.array_equal(coarse, k.get_path())
+
+
+def two_controls(tmp_path):
+    """A control file of the bar with x and y only, its yaw fixed as ACROSS_THE_WALL's."""
+    text = (ROOT / "controls" / "bar_planar.cntr").read_text()
+    path = tmp_path / "bar_xy.cntr"
+    path.write_text(text.replace('  <Control name="yaw" eigValue="1.0"><DOF name="bar/X3" value="1.0"/></Control>\n', "")
+                    .replace('<DOF name="bar/X3" value="0.5"/>', '<DOF name="bar/X3" value="0.25"/>'))
+    return path
+
+
+def test_a_control_file_swap_that_fails_changes_nothing(k, tmp_path):
+    k.set_query([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])
+    xy = two_controls(tmp_path)
+    with pytest.raises(KauthpyError, match="expected 2 values"):
+        k.set_robot_controls(xy, init=[0.2, 0.5, 0.25], goal=[0.8, 0.5, 0.25])    # 3 values for 2 controls
+    assert not k.set_robot_controls(xy, init=[0.2, 0.5], goal=[0.5, 0.5])        # a goal in the wall
+    assert k.control_names() == ["x", "y", "yaw"] and list(k.problem.goal) == [0.8, 0.5, 0.25]
+    with pytest.raises(KauthpyError, match="both init and goal, or neither"):
+        k.set_robot_controls(xy, init=[0.2, 0.5])
+    assert k.solve(seed=3)
+    assert k.set_robot_controls(xy, init=[0.2, 0.5], goal=[0.8, 0.5])
+    assert k.control_names() == ["x", "y"]
+    with pytest.raises(KauthpyError, match="no solved path for the current query"):
+        k.get_path()                                               # the old solution answers another query
+
+
+def test_the_last_solution_is_dropped_when_the_query_scene_or_planner_changes(k):
+    k.set_query([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])
+    for change in (lambda: k.set_goal([0.8, 0.5, 0.3]), lambda: k.set_init([0.2, 0.5, 0.3]),
+                   lambda: k.set_planner_parameter("Range", 0.2), lambda: k.set_planner("omplRRTConnect"),
+                   lambda: k.set_obstacle_pos("two_rooms", k.get_obstacle_pos("two_rooms"))):
+        assert k.solve(seed=3)
+        path = k.get_path()
+        path[:] = 0                                                # a copy: the shell's answer is intact
+        assert not np.all(k.get_path() == 0)
+        change()
+        with pytest.raises(KauthpyError, match="no solved path"):
+            k.get_path()
+    k.set_planner_parameter("Range", 1e-12)
+    with pytest.raises(KauthpyError):
+        k.solve(seed=3)
+    with pytest.raises(KauthpyError, match="nothing was planned"):
+        k.get_last_plan_computation_time()
+
+
+def test_a_parameter_spelled_two_ways_keeps_the_last_value(k):
+    k.set_query([0.2, 0.5, 0.25], [0.8, 0.5, 0.25])
+    k.set_planner_parameter("_Range", 0.2)
+    k.set_planner_parameter(" Range", 0.05)
+    assert k.params == {" Range": "0.05"}
+    assert k.solve(seed=1) and k.outcome.result.params["Range"] == 0.05
+
+
+def test_connect_and_queries_say_false_for_colliding_ends_and_refuse_odd_vectors(k):
+    assert not k.connect(ACROSS_THE_WALL, [0.2, 0.5, 0.25])       # an end in the wall: False, no error
+    assert not k.set_init(ACROSS_THE_WALL)
+    for bad, words in ((None, "real numbers"), ([True] * 3, "real numbers"), (["0.5"] * 3, "real numbers"),
+                       (np.full((3, 1), 0.5), "shape (3, 1)"), ([10 ** 400, 0.5, 0.5], "real numbers"),
+                       ([1 + 1j] * 3, "real numbers")):
+        for call in (k.check_collision, k.set_init, lambda c: k.connect(c, [0.2, 0.5, 0.25])):
+            with pytest.raises(KauthpyError, match=re.escape(words)):
+                call(bad)
+    with pytest.raises(KauthpyError, match="7 numbers"):
+        k.set_obstacle_pos("two_rooms", [10 ** 400] + [0] * 6)
+    assert k.solve(time_limit=np.float32(2.0), seed=1)            # any real number of seconds
+
+
+def test_a_closed_world_and_a_failed_open_are_errors_that_keep_what_was_open(k, tmp_path):
+    with pytest.raises(KauthpyError, match="not found"):
+        k.open_problem(tmp_path / "none.xml")
+    assert k.check_collision([0.2, 0.5, 0.25])[0]                  # the open problem is still there
+    k.world.close()
+    with pytest.raises(KauthpyError, match="collision world was closed"):
+        k.check_collision([0.2, 0.5, 0.25])
+    with pytest.raises(KauthpyError, match="no planner yet"):
+        Kautham().set_planner_parameter("Range", 0.1)

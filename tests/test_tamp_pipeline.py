@@ -138,7 +138,7 @@ def test_wipe_table_dropped_into_actions_runs_end_to_end(tmp_path):
     assert result.solved, result.message
     wipe = next(a for a in result.actions if a.action == "(wipe_table picker table)")
     assert wipe.plugin == str(scene / "actions" / "WIPE_TABLE.py")
-    assert [k for k, _, _ in wipe.segments] == ["Transit"] * 4        # one per pair of waypoints
+    assert [k for k, _, _ in wipe.segments] == ["Transit"] * 6        # to the 5 waypoints and back
     assert result.validation.ok
 
 

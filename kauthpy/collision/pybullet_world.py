@@ -447,6 +447,11 @@ class PybulletWorld:
             except Exception:       # already disconnected, or the interpreter is shutting down
                 pass
 
+    @property
+    def closed(self) -> bool:
+        """True once close() ran: the world answers no more checks."""
+        return getattr(self, "_cid", -1) < 0
+
     def __enter__(self) -> "PybulletWorld":
         return self
 

@@ -8,6 +8,7 @@ joint values within the (soft) limits.  See kautham-formats.md §2.
 from __future__ import annotations
 
 import math
+import reprlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,16 @@ from ..errors import ControlError
 from ..formats.controls_xml import ControlSetSpec
 from .body import SE3_DOFS, Body
 from .se3 import quat_mul
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlist = _REPR.maxtuple = 12
+_REPR.maxstring = _REPR.maxother = 60
+
+
+def _brief(value) -> str:
+    """A value for a message: its repr, cut short."""
+    return _REPR.repr(value)
 
 
 @dataclass
@@ -35,16 +46,24 @@ class ControlSet:
 
     def check(self, controls, what: str = "control vector") -> np.ndarray:
         """Validate a control vector: right length, finite, within [0,1]."""
+        wanted = f"{what}: expected a vector of {self.size} real numbers"
         try:
-            c = np.asarray(controls, dtype=float).reshape(-1)
-        except (TypeError, ValueError):
-            raise ControlError(f"{what}: expected {self.size} numbers, found {controls!r}",
-                               file=self.file) from None
+            arr = None if isinstance(controls, (str, bytes)) else np.asarray(controls)
+        except (TypeError, ValueError, OverflowError):
+            arr = None
+        if arr is None or arr.dtype.kind not in "iuf":
+            raise ControlError(f"{wanted}, found {_brief(controls)}", file=self.file)
+        if arr.ndim != 1:
+            raise ControlError(f"{wanted}, found an array of shape {arr.shape}", file=self.file)
+        try:
+            c = arr.astype(float)
+        except OverflowError:
+            raise ControlError(f"{wanted}, found {_brief(controls)}", file=self.file) from None
         if c.size != self.size:
             raise ControlError(f"{what}: expected {self.size} values (controls: "
                                f"{', '.join(self.names)}), found {c.size}", file=self.file)
         if not np.all(np.isfinite(c)):
-            raise ControlError(f"{what}: values must be finite numbers, found {c.tolist()}",
+            raise ControlError(f"{what}: values must be finite numbers, found {_brief(c.tolist())}",
                                file=self.file)
         bad = np.nonzero((c < 0.0) | (c > 1.0))[0]
         if bad.size:

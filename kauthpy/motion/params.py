@@ -70,7 +70,17 @@ class ParamSpec:
         return v
 
 
+MAX_BATCH = 10_000         # BIT*'s batches run whole: larger ones ignore the time limit for long
+MAX_SAMPLES = 1_000_000    # FMT*'s samples, drawn up front
+DBL_EPSILON = 2.220446049250313e-16
+
+
+UINT_MAX = 2 ** 32 - 1      # OMPL's unsigned int setters take no more
+
+
 def _p(key, default, lo=-INF, hi=INF, kind="float", setter=None, doc="", lo_open=False) -> ParamSpec:
+    if kind == "int":
+        hi = min(hi, UINT_MAX)
     return ParamSpec(key, default, lo, hi, kind, setter, doc, lo_open)
 
 
@@ -126,7 +136,8 @@ AUTO_RANGE = _p("Range", None, 0.0, INF, setter="setRange",
 
 BKPIECE_KEYS = (
     AUTO_RANGE,
-    _p("BorderFraction", 0.9, 0.0, 1.0, setter="setBorderFraction", lo_open=True),
+    _p("BorderFraction", 0.9, DBL_EPSILON, 1.0, setter="setBorderFraction",
+       doc="share of time spent on the border; OMPL refuses values below machine epsilon"),
     _p("FailedExpansionScoreFactor", 0.5, 0.0, 1.0, setter="setFailedExpansionCellScoreFactor", lo_open=True),
     _p("MinValidPathFraction", 0.5, 0.0, 1.0, setter="setMinValidPathFraction"),
     CELL_SIZE,
@@ -156,7 +167,9 @@ RRTSTAR_KEYS = (
 
 BITSTAR_KEYS = (
     _p("Rewire Factor", 1.1, 0.0, INF, setter="setRewireFactor", lo_open=True),
-    _p("Samples Per Batch", 100.0, 1.0, INF, "int", setter="setSamplesPerBatch"),
+    _p("Samples Per Batch", 100.0, 1.0, MAX_BATCH, "int", setter="setSamplesPerBatch",
+       doc="samples added per batch; BIT* looks at its time limit only between batches (10,000 on the UR5 "
+           "already run 1.3 s past a 1 s limit, 100,000 for minutes), hence the bound"),
     _bool("Use K-Nearest (0/1)", 1.0, "setUseKNearest"),
     _bool("Pruning (0/1)", 1.0, "setPruning"),
     _p("Prune Threshold Fraction", 0.05, 0.0, 1.0, setter="setPruneThresholdFraction"),
@@ -166,7 +179,8 @@ BITSTAR_KEYS = (
 )
 
 FMT_KEYS = (
-    _p("Num Samples", 1000.0, 1.0, INF, "int", setter="setNumSamples"),
+    _p("Num Samples", 1000.0, 1.0, MAX_SAMPLES, "int", setter="setNumSamples",
+       doc="samples FMT* draws before it searches (a million already take GBs of memory)"),
     _bool("Nearest K (0/1)", 1.0, "setNearestK"),
     _p("Radius Multiplier", 1.1, 0.0, INF, setter="setRadiusMultiplier", lo_open=True),
     _bool("Cache CC (0/1)", 1.0, "setCacheCC"),

@@ -258,6 +258,9 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         counter.calls = 0
         ps = ss.solve(limit)
         solve_time = float(ss.getLastPlanComputationTime())
+        if solve_time > 1.2 * limit + 0.1:
+            notes.append(f"{entry.name} ran {solve_time:.2f} s for a {limit:g} s limit: OMPL's planners look at "
+                         "their time limit only between their steps (a batch, a sampling pass)")
         checks = counter.calls
         status = _status_of(ps)
         eff = _effective_params(entry, p, planner_obj)

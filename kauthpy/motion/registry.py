@@ -88,7 +88,13 @@ def _ompl(name: str, cls_name: str, *, projection: bool = False):
             if spec.key == "Range" and v <= 0:
                 continue  # 0: OMPL's automatic range
             value = bool(v) if spec.kind == "bool" else int(v) if spec.kind == "int" else float(v)
-            getattr(planner, spec.setter)(value)
+            try:
+                getattr(planner, spec.setter)(value)
+            except (RuntimeError, TypeError, ValueError, OverflowError) as exc:   # OMPL's refusal
+                err = PlannerError(f"{name}: parameter '{spec.key}' = {value!r} refused by OMPL's "
+                                   f"{cls_name}.{spec.setter}: {str(exc).splitlines()[0][:200]}")
+                err.parameter = spec.key
+                raise err from None
         if projection:
             pe = CoordinateProjection(ctx.osp, free_coordinates(ctx.layout), p.get("Cell Size"))
             planner.setProjectionEvaluator(pe)
