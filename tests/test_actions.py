@@ -62,9 +62,6 @@ class FakeMotion:
     def ik(self, robot, link, pose):
         return None
 
-    def controls_at(self, control_file):
-        return (0.5,) * 6               # where the robot is, in any 6-control set
-
     def set_control_file(self, path):
         self.control_file = path
 
@@ -432,6 +429,13 @@ def doc_blocks(lang: str) -> list[str]:
                                                     re.S | re.M)]
 
 
+class HereMotion(FakeMotion):
+    """FakeMotion that also says where the robot is (the service's controls_at): 0.5 in 6 controls."""
+
+    def controls_at(self, control_file):
+        return (0.5,) * 6
+
+
 def test_docs_wipe_table_example_works_as_written(tmp_path):
     code = next(b for b in doc_blocks("python") if b.startswith('"""WIPE_TABLE'))
     entry = next(b for b in doc_blocks("xml") if b.startswith("<Wipe_table")).replace(
@@ -452,7 +456,7 @@ def test_docs_wipe_table_example_works_as_written(tmp_path):
     missing = sorted(re.search(r"no action plugin for '(\w+)'", i.message).group(1)
                      for i in issues if i.level == "error")
     assert missing == [], [str(i) for i in issues]     # wipe_table from actions/, the rest built in
-    motion = FakeMotion()
+    motion = HereMotion()
     ctx = context(("wipe_table", "MADAR", "TABLE1"), motion=motion, config=cfg, param_names=("r", "t"))
     (r,) = list(run_plugin(reg.get("wipe_table"), ctx))
     assert r.status is ActionStatus.REFINED and [s.kind for s in r.segments] == ["Transit"] * 4
@@ -461,7 +465,7 @@ def test_docs_wipe_table_example_works_as_written(tmp_path):
                                                  (0.35, 0.42, 0.27, 0.5, 0.7, 0.7),
                                                  (0.5,) * 6]                          # and back
     ctx = context(("wipe_table", "MADAR", "TABLE1"), config=cfg,
-                  motion=FakeMotion(blocked=[(0.35, 0.42, 0.27, 0.5, 0.7, 0.7)]))
+                  motion=HereMotion(blocked=[(0.35, 0.42, 0.27, 0.5, 0.7, 0.7)]))
     r = first(reg.get("wipe_table"), ctx)
     assert r.status is ActionStatus.NO_MOTION and "leg 3 of 4" in r.message
     # a waypoint row that does not fit the control file is found by the plugin's check

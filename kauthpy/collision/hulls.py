@@ -157,8 +157,10 @@ class HullCache:
             h.update(np.ascontiguousarray(v, dtype=np.float64).tobytes())
             h.update(np.ascontiguousarray(f, dtype=np.int64).tobytes())
         path = self.dir / f"{tag}-{h.hexdigest()[:24]}.obj"
-        if _kept_pieces(path) is None:
-            _write_obj(path, pieces)
+        if path not in self._checked:
+            if _kept_pieces(path) is None:
+                _write_obj(path, pieces)
+            self._checked[path] = len(pieces)
         return path
 
     def triangles(self, link: Link) -> Triangles | None:

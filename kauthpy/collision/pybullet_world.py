@@ -265,14 +265,11 @@ class PybulletWorld:
     def _concave_shape(self, mesh, what: str, cid: int | None = None) -> int:
         p = self._p
         cid = self._cid if cid is None else cid
-        v, f = mesh.vertices, mesh.faces
-        if len(v) <= 100_000 and f.size <= 500_000:       # pybullet's upload limits
-            sid = p.createCollisionShape(p.GEOM_MESH, vertices=v.tolist(), indices=f.reshape(-1).tolist(),
-                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=cid)
-        else:
-            path = self._hulls.write_obj([(v, f)], tag="concave")
-            sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
-                                         physicsClientId=cid)
+        # from a cache file, never as lists: pybullet 3.2.7 keeps every uploaded vertex list for good
+        # (about 58 KB per 300 vertices and world), while a mesh file is read and freed
+        path = self._hulls.write_obj([(mesh.vertices, mesh.faces)], tag="concave")
+        sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
+                                     physicsClientId=cid)
         if sid < 0:
             raise ModelError(f"pybullet refused the collision mesh of {what}")
         return sid
