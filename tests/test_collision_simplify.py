@@ -247,16 +247,28 @@ def test_obstacle_triangles_are_kept_on_disk_and_a_warm_world_needs_no_trimesh(t
         assert [again.is_valid(r) for r in rows] == want
 
 
-@pytest.mark.parametrize("damage", ["empty", "garbage", "truncated", "old"])
+def _flip_first_vertex(text: str, new: str) -> str:
+    lines = text.splitlines(keepends=True)
+    k = next(i for i, line in enumerate(lines) if line.startswith("v "))
+    lines[k] = new
+    return "".join(lines)
+
+
+@pytest.mark.parametrize("damage", ["empty", "garbage", "truncated", "old", "moved", "nan", "face"])
 def test_a_damaged_hull_cache_file_is_computed_again_not_trusted(tmp_path, damage):
     """An emptied link file once meant 'this link has no pieces': the robot lost its geometry and a
-    path through the wall came out 'solved'. A file that is not whole is computed again."""
+    path through the wall came out 'solved'. A file that is not whole and intact (its last line holds
+    the SHA-1 of the rest: one vertex moved, a NaN, which crashed pybullet, a face past the vertices)
+    is computed again."""
     problem, rows, want = drum_crossed(tmp_path)
     assert set(want) == {True, False}
     for f in tmp_path.glob("*.obj"):
         text = f.read_text()
         f.write_text({"empty": "", "garbage": "v a b c\n", "truncated": text[: len(text) // 2],
-                      "old": "\n".join(line for line in text.splitlines() if not line.startswith("#")) + "\n"}[damage])
+                      "old": "\n".join(line for line in text.splitlines() if not line.startswith("#")) + "\n",
+                      "moved": _flip_first_vertex(text, "v 9.0 9.0 9.0\n"),
+                      "nan": _flip_first_vertex(text, "v nan nan nan\n"),
+                      "face": text.replace("\nf ", "\nf 999999 ", 1)}[damage])
     with PybulletWorld(problem, cache_dir=tmp_path) as again:
         assert [again.is_valid(r) for r in rows] == want
 
@@ -274,3 +286,23 @@ def test_a_cache_entry_that_cannot_be_written_is_named(tmp_path):
     with pytest.raises(ModelError, match="cannot write the collision cache file .*link-") as info:
         HullCache(tmp_path / "cache").link_obj(link)          # the next process
     assert ".tmp" not in str(info.value) and not list((tmp_path / "cache").glob("*.tmp"))
+
+
+def test_damaged_or_odd_npz_cache_entries_are_computed_again(tmp_path):
+    """A pipe in place of a .npz entry once blocked the run; a solids entry that lied about its count
+    dropped an obstacle from pybullet. Both are cache misses now."""
+    import os
+
+    problem, rows, want = drum_crossed(tmp_path)
+    tris, solids = list(tmp_path.glob("tris-*.npz")), list(tmp_path.glob("solids-*.npz"))
+    assert tris and solids
+    for f in tris:
+        f.unlink()
+        os.mkfifo(f)
+    for f in solids:
+        data = dict(np.load(f))
+        data["solids"] = np.array(-1)
+        with open(f, "wb") as fh:
+            np.savez(fh, **data)
+    with PybulletWorld(problem, cache_dir=tmp_path) as again:
+        assert [again.is_valid(r) for r in rows] == want

@@ -25,7 +25,7 @@ from ..model.robot import Geometry, Link
 
 
 DECOMPOSITIONS = ("parts", "hull", "vhacd")
-CACHE_VERSION = "4"         # bump when the way pieces are computed or kept changes
+CACHE_VERSION = "5"         # bump when the way pieces are computed or kept changes
 TOLERANCE = 5e-4            # metres a convex piece may lose when simplified (the world adds them back)
 SIMPLIFY_MIN = 64           # pieces with more hull vertices than this are simplified
 _DEVIATION = "# kauthpy deviation "   # first line of a link's .obj: how much its pieces were simplified
@@ -152,7 +152,7 @@ class HullCache:
 
     def write_obj(self, pieces: list[Piece], tag: str) -> Path:
         """A content-addressed .obj file holding `pieces` as separate objects."""
-        h = hashlib.sha1(tag.encode())
+        h = hashlib.sha1(f"{CACHE_VERSION}|{tag}".encode())
         for v, f in pieces:
             h.update(np.ascontiguousarray(v, dtype=np.float64).tobytes())
             h.update(np.ascontiguousarray(f, dtype=np.int64).tobytes())
@@ -415,41 +415,65 @@ def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
     except OSError:                  # a full or read-only cache: computed again next time
         with contextlib.suppress(OSError):
             tmp.unlink()
+    except BaseException:            # Ctrl-C while writing: no stray temporary file
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise
+
+
+def _well_formed(v: np.ndarray, f: np.ndarray) -> bool:
+    """Finite (n, 3) vertices and (m, 3) faces that index them: what a cache file must hold."""
+    return (v.ndim == 2 and v.shape[1] == 3 and f.ndim == 2 and f.shape[1] == 3 and bool(np.isfinite(v).all())
+            and (not f.size or 0 <= f.min() <= f.max() < len(v)))
+
+
+def _load_npz(path: Path, read):
+    """read(data) of a cache .npz, or None when it is not a whole, readable regular file (a pipe in its
+    place would block, a damaged zip raises anything from BadZipFile to MemoryError: all mean
+    'compute it again')."""
+    try:
+        if not path.is_file():
+            return None
+        with np.load(path, allow_pickle=False) as data:
+            return read(data)
+    except Exception:           # noqa: BLE001 - any failure to read a cache entry is a cache miss
+        return None
 
 
 def _read_triangles(path: Path) -> Triangles | None:
     """The Triangles a cache file holds, or None when there is no whole, well-formed file."""
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            v, f = np.asarray(data["vertices"], np.float64), np.asarray(data["faces"], np.int64)
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
-        return None
-    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or not np.isfinite(v).all():
-        return None
-    if f.size and not 0 <= f.min() <= f.max() < len(v):
-        return None
-    return Triangles(v, f)
+    def read(data):
+        v, f = np.asarray(data["vertices"], np.float64), np.asarray(data["faces"], np.int64)
+        return Triangles(v, f) if _well_formed(v, f) else None
+    return _load_npz(path, read)
 
 
 def _read_solids(path: Path):
-    """(solids, rest, plain) as _write_solids kept them, or None when there is no readable file."""
-    def mesh(v, f):
-        return Triangles(np.asarray(v, np.float64), np.asarray(f, np.int64))
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            count, has_rest = int(data["solids"]), bool(data["rest"])
-            if not count:
-                return [], None, True
-            solids = [((np.asarray(data[f"hull_v{k}"], float), np.asarray(data[f"hull_f{k}"], np.int64)),
-                       mesh(data[f"part_v{k}"], data[f"part_f{k}"])) for k in range(count)]
-            rest = mesh(data["rest_v"], data["rest_f"]) if has_rest else None
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
-        return None
-    return solids, rest, False
+    """(solids, rest, plain) as _write_solids kept them, or None when there is no whole, well-formed file."""
+    def mesh(data, v, f):
+        v, f = np.asarray(data[v], np.float64), np.asarray(data[f], np.int64)
+        if not _well_formed(v, f):
+            raise ValueError("not a mesh")
+        return v, f
+
+    def read(data):
+        count, has_rest = data["solids"], data["rest"]
+        if count.shape != () or has_rest.shape != () or count.dtype.kind not in "iu" or has_rest.dtype != bool:
+            return None
+        count, has_rest = int(count), bool(has_rest)
+        if not 0 <= count <= MAX_SOLIDS:
+            return None
+        if not count:
+            return [], None, True
+        solids = [(mesh(data, f"hull_v{k}", f"hull_f{k}"), Triangles(*mesh(data, f"part_v{k}", f"part_f{k}")))
+                  for k in range(count)]
+        rest = Triangles(*mesh(data, "rest_v", "rest_f")) if has_rest else None
+        return solids, rest, False
+    return _load_npz(path, read)
 
 
 _PIECES = "# kauthpy collision pieces "   # first line of every .obj kept: how many pieces follow
-_END = b"# end\n"                           # last line: the file is whole
+_END = b"# end "     # last line: "# end " and the SHA-1 of everything before it (the file is whole and intact)
 
 
 def _kept_pieces(path: Path) -> int | None:
@@ -462,7 +486,10 @@ def _kept_pieces(path: Path) -> int | None:
     except OSError:
         return None
     head = data.split(b"\n", 1)[0].decode("ascii", "replace")
-    if not head.startswith(_PIECES) or not data.endswith(_END):
+    cut = data.rfind(b"\n", 0, len(data) - 1) + 1           # where the last line starts
+    if not head.startswith(_PIECES) or not data.endswith(b"\n") or not data.startswith(_END, cut):
+        return None
+    if data[cut + len(_END):-1] != hashlib.sha1(data[:cut]).hexdigest().encode():   # a flipped bit
         return None
     try:
         count = int(head[len(_PIECES):])
@@ -480,8 +507,9 @@ def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> No
         base += len(v)
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     try:
-        with open(tmp, "w") as fh:
-            fh.write("\n".join(lines) + "\n" + _END.decode())
+        body = ("\n".join(lines) + "\n").encode("ascii")
+        with open(tmp, "wb") as fh:
+            fh.write(body + _END + hashlib.sha1(body).hexdigest().encode("ascii") + b"\n")
             fh.flush()
             os.fsync(fh.fileno())           # a crash never leaves a renamed but empty file
         os.replace(tmp, path)
@@ -490,6 +518,10 @@ def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> No
             tmp.unlink()
         raise ModelError(f"cannot write the collision cache file {path}: {exc.strerror or exc}; free some space, "
                          "remove what is in the way, or set KAUTHPY_CACHE to another folder") from None
+    except BaseException:               # Ctrl-C while writing: no stray temporary file
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise
 
 
 def _read_obj(path: Path) -> list[Piece]:
