@@ -51,3 +51,31 @@ def test_sigterm_inside_held_under_the_cli_handler_ends_the_program_as_ctrl_c_do
     """)
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, cwd=ROOT)
     assert r.returncode == 143 and r.stdout.split("\n")[:2] == ["body finished", "terminated by SIGTERM"]
+
+
+HOOK = """
+import builtins, os, signal, sys
+target, fired, imp = sys.argv.pop(1), [], builtins.__import__
+def hooked(name, *a, **k):
+    if name == target and not fired:
+        fired.append(1)
+        os.kill(os.getpid(), signal.SIGINT)      # Ctrl-C just as `target` is first imported
+    return imp(name, *a, **k)
+builtins.__import__ = hooked
+sys.argv[0] = "kauthpy"
+from kauthpy.cli.main import run
+run()
+"""
+
+
+@pytest.mark.parametrize("module", ["ompl.base", "datetime", "argparse.x"])
+def test_ctrl_c_while_a_library_imports_stops_the_command_as_ctrl_c(module):
+    """Inside nanobind's import (ompl.base) the interrupt was lost and the command ran on; inside
+    numpy's (which imports datetime) it became numpy's ImportError and an internal error, exit 3."""
+    problem = ROOT / "problems" / "bar_doorway.xml"
+    out = subprocess.run([sys.executable, "-c", HOOK, module, "check", str(problem)], capture_output=True,
+                         text=True, timeout=120)
+    if module == "argparse.x":                     # never imported: the check runs to its end
+        assert out.returncode == 0, out.stderr
+    else:
+        assert (out.returncode, out.stderr.strip().splitlines()[-1:]) == (130, ["interrupted"]), out.stderr

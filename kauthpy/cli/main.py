@@ -15,7 +15,7 @@ import warnings
 from .. import __version__
 from ..errors import KauthpyError
 from . import commands
-from .signals import catch_termination, stopped
+from .signals import catch_termination, interrupted, stopped
 
 VERBOSE = "on an error, print the traceback too (the exit code stays the same)"
 
@@ -86,8 +86,13 @@ def main(argv: list[str] | None = None) -> int:
     for name in ("stdout", "stderr"):
         if getattr(sys, name) is None:             # started with it closed (`>&-`): its text goes nowhere
             setattr(sys, name, open(os.devnull, "w"))
-    parser = build_parser()
-    args = parse(parser, argv)
+    try:
+        parser = build_parser()
+        args = parse(parser, argv)
+    except KeyboardInterrupt:
+        word, code = stopped()
+        _say(word)
+        return code
     if not getattr(args, "handler", None):
         parser.print_help()
         return 2
@@ -116,6 +121,10 @@ def main(argv: list[str] | None = None) -> int:
         _json_error(args, 2, f"{where}{exc.strerror or exc}", exc.filename, None, None)
         return 2
     except Exception as exc:  # a bug in kauthpy: still one line, the traceback with -v
+        if isinstance(exc, ImportError) and interrupted():
+            word, code = stopped()     # Ctrl-C inside a library's import (numpy's makes it an ImportError)
+            _say(word)
+            return code
         _traceback(args)
         message = f"internal error: {type(exc).__name__}: {exc}"
         _say(f"{message} (run with -v for the traceback and please report it)")

@@ -5,6 +5,12 @@ from __future__ import annotations
 import signal
 
 _TERMINATING: list[int] = []      # the SIGTERM / SIGHUP that is ending this run, if one is
+_INTERRUPTED: list[int] = []      # a Ctrl-C arrived (numpy turns one during its import into an ImportError)
+
+
+def _interrupt(signum, frame):
+    _INTERRUPTED.append(signum)
+    signal.default_int_handler(signum, frame)
 
 
 def _terminate(signum, frame):
@@ -21,6 +27,13 @@ def catch_termination() -> None:
     for sig in (signal.SIGTERM, signal.SIGHUP):
         if signal.getsignal(sig) == signal.SIG_DFL:
             signal.signal(sig, _terminate)
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, _interrupt)
+
+
+def interrupted() -> bool:
+    """Did a Ctrl-C, SIGTERM or SIGHUP arrive during this command (whatever became of it)?"""
+    return bool(_INTERRUPTED or _TERMINATING)
 
 
 def stopped() -> tuple[str, int]:

@@ -1,0 +1,11 @@
+"""Motion planning: the planning space, OMPL's planners and kauthpy's ports, path re-validation.
+
+OMPL's bindings are imported here first, with Ctrl-C held: an interrupt inside nanobind's module
+initialisation was lost, or aborted the process ("terminate called ... python_error")."""
+
+from kauthpy.interrupts import held
+
+with held():
+    import ompl.base  # noqa: F401
+    import ompl.geometric  # noqa: F401
+    import ompl.util  # noqa: F401
