@@ -243,7 +243,12 @@ class Kautham:
         if len(values) != 7 or not all(math.isfinite(v) for v in values):
             raise KauthpyError(f"an obstacle pose is 7 finite numbers x y z ax ay az angle, found {pose!r}")
         x, y, z, ax, ay, az, th = values
-        self.world.set_obstacle_pose(name, np.concatenate([[x, y, z], axis_angle_quat(ax, ay, az, th)]))
+        with np.errstate(over="ignore", invalid="ignore"):     # an axis too long to square: refused below
+            q = axis_angle_quat(ax, ay, az, th)
+        if not (np.isfinite(q).all() and abs(float(np.linalg.norm(q)) - 1.0) < 1e-9):
+            raise KauthpyError(f"an obstacle pose's rotation axis ({ax:g}, {ay:g}, {az:g}) and angle {th:g} give no "
+                               "rotation (the axis is too long to normalize)")
+        self.world.set_obstacle_pose(name, np.concatenate([[x, y, z], q]))
         self._changed()
 
     def get_obstacle_pos(self, name: str) -> np.ndarray:
@@ -258,10 +263,13 @@ class Kautham:
         obstacle = _obstacle(obstacle)
         ri = _index(robot, "robot", p.robot_index)
         if ri < 0 or ri >= len(p.robots):
-            raise KauthpyError(f"unknown robot {robot!r}")
+            names = ", ".join(f"{i} {r.name}" for i, r in enumerate(p.robots))
+            raise KauthpyError(f"unknown robot {robot!r} (robots: {names})")
         li = _index(link, "link", p.robots[ri].model.link_index)
-        if li < 0 or li >= len(p.robots[ri].model.links):
-            raise KauthpyError(f"robot '{p.robots[ri].name}' has no link {link!r}")
+        links = p.robots[ri].model.links
+        if li < 0 or li >= len(links):
+            shown = ", ".join(f"{i} {lk.name}" for i, lk in enumerate(links[:12])) + (", ..." if len(links) > 12 else "")
+            raise KauthpyError(f"robot '{p.robots[ri].name}' has no link {link!r} (links: {shown})")
         self.world.attach(obstacle, ri, li)
         self._changed()
 

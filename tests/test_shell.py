@@ -206,3 +206,12 @@ def test_a_closed_world_and_a_failed_open_are_errors_that_keep_what_was_open(k, 
         k.check_collision([0.2, 0.5, 0.25])
     with pytest.raises(KauthpyError, match="no planner yet"):
         Kautham().set_planner_parameter("Range", 0.1)
+
+
+def test_attach_and_pose_errors_name_what_there_is(k):
+    with pytest.raises(KauthpyError, match=r"unknown robot 'nobody' \(robots: 0 bar\)"):
+        k.attach_obstacle("nobody", 0, "two_rooms")
+    with pytest.raises(KauthpyError, match=r"has no link 99 \(links: 0 "):
+        k.attach_obstacle(0, 99, "two_rooms")
+    with pytest.raises(KauthpyError, match="give no rotation"):
+        k.set_obstacle_pos("two_rooms", [0, 0, 0, 1e300, 1e300, 1e300, 1])

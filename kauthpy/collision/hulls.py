@@ -9,7 +9,6 @@ import os
 import shutil
 import tempfile
 import warnings
-import zipfile
 from pathlib import Path
 from typing import NamedTuple
 

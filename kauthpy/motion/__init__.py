@@ -6,6 +6,6 @@ initialisation was lost, or aborted the process ("terminate called ... python_er
 from kauthpy.interrupts import held
 
 with held():
-    import ompl.base  # noqa: F401
-    import ompl.geometric  # noqa: F401
-    import ompl.util  # noqa: F401
+    from ompl import base, geometric, util
+
+del base, geometric, util, held
