@@ -10,6 +10,7 @@ pipe or a socket is never replaced.
 from __future__ import annotations
 
 import errno
+import hashlib
 import os
 import stat
 import tempfile
@@ -51,6 +52,15 @@ def path_kind(path: str | Path) -> str | None:
 def regular(path: str | Path) -> bool:
     """Whether `path` is an existing regular file (False, never an exception, for any other name)."""
     return path_kind(path) is None
+
+
+def content_digest(path: str | Path) -> str:
+    """SHA-1 of a file's bytes (OSError if it cannot be read): what caches key a file's content on."""
+    h = hashlib.sha1()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def not_regular(path: str | Path) -> str | None:

@@ -5,6 +5,7 @@ that may lie inside a convex part on a copy of the part's own triangles."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -291,7 +292,6 @@ def test_a_cache_entry_that_cannot_be_written_is_named(tmp_path):
 def test_damaged_or_odd_npz_cache_entries_are_computed_again(tmp_path):
     """A pipe in place of a .npz entry once blocked the run; a solids entry that lied about its count
     dropped an obstacle from pybullet. Both are cache misses now."""
-    import os
 
     problem, rows, want = drum_crossed(tmp_path)
     tris, solids = list(tmp_path.glob("tris-*.npz")), list(tmp_path.glob("solids-*.npz"))
@@ -306,3 +306,31 @@ def test_damaged_or_odd_npz_cache_entries_are_computed_again(tmp_path):
             np.savez(fh, **data)
     with PybulletWorld(problem, cache_dir=tmp_path) as again:
         assert [again.is_valid(r) for r in rows] == want
+
+
+def test_a_mesh_edited_in_place_with_its_size_and_time_kept_is_not_served_stale(tmp_path):
+    """Cache entries follow the mesh file's bytes, not its name, size and modification time: a binary
+    STL moved onto the arm's path and given back its old mtime (as rsync -a or an archive would) gets
+    its triangles read anew."""
+    far, near = (trimesh.creation.box(extents=[1.2, 1.2, 0.4]) for _ in range(2))
+    far.apply_translation([9.0, 0.0, 0.1])
+    near.apply_translation([0.3, 0.0, 0.1])
+    stl = tmp_path / "box.stl"
+    far.export(stl)
+    (tmp_path / "drum.urdf").write_text('<?xml version="1.0"?><robot name="drum"><link name="body"><collision>'
+                                        '<geometry><mesh filename="box.stl"/></geometry></collision><visual><geometry>'
+                                        '<mesh filename="box.stl"/></geometry></visual></link></robot>')
+    (tmp_path / "p.xml").write_text(PROBLEM.format(arm=DATA / "arm.urdf", cntr=DATA / "arm.cntr", x=0.0))
+    problem = load_problem(tmp_path / "p.xml")
+    rows = [problem.conf([c]) for c in np.linspace(0.0, 1.0, 21)]
+    with PybulletWorld(problem, cache_dir=tmp_path / "cache") as world:
+        assert all(world.is_valid(r) for r in rows)
+    before = stl.stat()
+    near.export(stl)
+    os.utime(stl, ns=(before.st_atime_ns, before.st_mtime_ns))
+    assert (stl.stat().st_size, stl.stat().st_mtime_ns) == (before.st_size, before.st_mtime_ns)
+    problem = load_problem(tmp_path / "p.xml")
+    with PybulletWorld(problem, cache_dir=tmp_path / "cache") as warm, \
+            PybulletWorld(problem, cache_dir=tmp_path / "cold") as cold:
+        want = [cold.is_valid(r) for r in rows]
+        assert False in want and [warm.is_valid(r) for r in rows] == want

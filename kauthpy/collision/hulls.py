@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import MeshError, ModelError
-from ..fileio import cache_root
+from ..fileio import cache_root, content_digest
 from ..geometry import meshes
 from ..geometry.distance import point_triangle_distances
 from ..geometry.meshes import load_mesh, primitive_mesh
@@ -93,6 +93,7 @@ class HullCache:
         self._deviation: dict[Path, float] = {}
         self._checked: dict[Path, int] = {}       # link files found whole in this process: their piece counts
         self._triangles: dict[Path, Triangles] = {}   # link triangle files read in this process
+        self._digests: dict[str, str] = {}            # mesh file -> SHA-1 of its bytes (see _digest)
         self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
         try:
             self.dir.mkdir(parents=True, exist_ok=True)
@@ -196,12 +197,21 @@ class HullCache:
             h.update(f"|{g.kind}|{g.size!r}|{g.scale!r}|".encode())
             h.update(np.ascontiguousarray(g.origin, dtype=np.float64).tobytes())
             if g.path is not None:
-                try:
-                    st = Path(g.path).stat()
-                except OSError:
-                    raise MeshError("collision mesh file not found", file=str(g.path)) from None
-                h.update(f"{Path(g.path).resolve()}|{st.st_mtime_ns}|{st.st_size}".encode())
+                h.update(f"{Path(g.path).suffix.lower()}|{self._digest(Path(g.path))}".encode())
         return h.hexdigest()[:24]
+
+    def _digest(self, path: Path) -> str:
+        """The SHA-1 of a mesh file's bytes, read once per cache object (one world): entries follow the
+        content, so an edit that keeps the size and the modification time (touch -d, rsync -a, an
+        archive) still gets its pieces computed anew."""
+        key = str(path)
+        digest = self._digests.get(key)
+        if digest is None:
+            try:
+                digest = self._digests[key] = content_digest(path)
+            except OSError:
+                raise MeshError("collision mesh file not found or unreadable", file=str(path)) from None
+        return digest
 
     def _compute(self, link: Link) -> list[Piece]:
         out: list[Piece] = []

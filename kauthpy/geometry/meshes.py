@@ -18,6 +18,7 @@ from lxml import etree
 
 from kauthpy.errors import MeshError, MissingFileError
 from kauthpy.formats.inventor import SEGMENTS, read_inventor, shape_mesh, sphere_mesh
+from kauthpy.fileio import content_digest
 from kauthpy.formats.xmlio import MAX_NUMBER
 from kauthpy.lazy import trimesh
 
@@ -218,13 +219,13 @@ def _key(path, collada: str | None) -> tuple[Path, tuple]:
                         + ", ".join(SUPPORTED_SUFFIXES), file=str(path))
     try:
         resolved = path.resolve(strict=True)
-        stat = resolved.stat()
+        digest = content_digest(resolved)       # parses follow the bytes, not the name, size and mtime
     except (OSError, RuntimeError):
         raise MissingFileError("mesh file not found", file=str(path)) from None
     convention = (collada or COLLADA_CONVENTION) if suffix == ".dae" else ""
     if convention and convention not in COLLADA_CONVENTIONS:
         raise ValueError(f"COLLADA convention {convention!r} is not one of {COLLADA_CONVENTIONS}")
-    return path, (str(resolved), stat.st_mtime_ns, stat.st_size, convention)
+    return path, (str(resolved), digest, convention)
 
 
 def _scale(scale, path: Path) -> np.ndarray:
@@ -238,7 +239,7 @@ def _scale(scale, path: Path) -> np.ndarray:
 
 
 @lru_cache(maxsize=256)
-def _cached_parts(resolved: str, mtime_ns: int, size: int, convention: str) -> tuple[Part, ...]:
+def _cached_parts(resolved: str, digest: str, convention: str) -> tuple[Part, ...]:
     with np.errstate(all="ignore"):         # overflowing transforms are caught below, by the coordinates
         return _read_parts(Path(resolved), convention)
 
@@ -409,8 +410,8 @@ def _off_problem(path: Path, full: bool = True) -> str | None:
 
 
 @lru_cache(maxsize=256)
-def _cached_mesh(resolved: str, mtime_ns: int, size: int, convention: str) -> trimesh.Trimesh:
-    meshes = [mesh for mesh, _ in _cached_parts(resolved, mtime_ns, size, convention)]
+def _cached_mesh(resolved: str, digest: str, convention: str) -> trimesh.Trimesh:
+    meshes = [mesh for mesh, _ in _cached_parts(resolved, digest, convention)]
     if len(meshes) == 1:
         return meshes[0].copy()
     vertices, faces, offset = [], [], 0

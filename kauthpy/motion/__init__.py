@@ -6,6 +6,8 @@ initialisation was lost, or aborted the process ("terminate called ... python_er
 from kauthpy.interrupts import held
 
 with held():
-    from ompl import base, geometric, util
+    import ompl.base
+    import ompl.geometric
+    import ompl.util
 
-del base, geometric, util, held
+OMPL_MODULES = (ompl.base, ompl.geometric, ompl.util)
