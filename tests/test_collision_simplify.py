@@ -334,3 +334,24 @@ def test_a_mesh_edited_in_place_with_its_size_and_time_kept_is_not_served_stale(
             PybulletWorld(problem, cache_dir=tmp_path / "cold") as cold:
         want = [cold.is_valid(r) for r in rows]
         assert False in want and [warm.is_valid(r) for r in rows] == want
+
+
+def test_a_cache_that_cannot_be_written_still_serves_what_it_holds(tmp_path, monkeypatch):
+    """A shared or read-only cache (a CI artifact, a lab-wide folder): its entries are read, nothing
+    is computed again, and what is missing is written to a folder of the process's own."""
+    import kauthpy.collision.hulls as hulls
+
+    problem, rows, want = drum_crossed(tmp_path)
+    before = sorted(p.name for p in tmp_path.iterdir())
+    monkeypatch.setattr(hulls, "_writable", lambda folder: Path(folder) != tmp_path)
+
+    def never(*args, **kwargs):
+        raise AssertionError("computed again although the read-only cache holds it")
+
+    for name in ("link_trimesh", "solid_parts", "_simplify"):
+        monkeypatch.setattr(hulls, name, never)
+    monkeypatch.setattr(hulls.HullCache, "_compute", never)
+    with PybulletWorld(problem, cache_dir=tmp_path) as shared:
+        assert shared._hulls.read_only == tmp_path and shared._hulls.dir != tmp_path
+        assert [shared.is_valid(r) for r in rows] == want
+    assert sorted(p.name for p in tmp_path.iterdir()) == before          # nothing written there

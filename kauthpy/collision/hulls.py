@@ -67,6 +67,18 @@ def link_trimesh(link: Link) -> trimesh.Trimesh | None:
     return trimesh.util.concatenate(meshes_)
 
 
+def _writable(folder: Path) -> bool:
+    """Can cache entries be written into `folder` (created if missing)?"""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".probe-{os.getpid()}"
+        probe.write_text("")
+        probe.unlink()
+        return True
+    except OSError:
+        return False
+
+
 def default_cache_dir() -> Path:
     """Where convex pieces are kept: the collision folder of kauthpy's cache (fileio.cache_root)."""
     return cache_root() / "collision"
@@ -91,18 +103,37 @@ class HullCache:
         self.decompose = decompose
         self.tolerance = float(tolerance)
         self._deviation: dict[Path, float] = {}
-        self._checked: dict[Path, int] = {}       # link files found whole in this process: their piece counts
-        self._triangles: dict[Path, Triangles] = {}   # link triangle files read in this process
+        self._checked: dict[str, tuple[Path, int]] = {}   # .obj entries found whole: (file, piece count)
+        self._triangles: dict[str, Triangles] = {}    # triangle entries read (by name)
         self._digests: dict[str, str] = {}            # mesh file -> SHA-1 of its bytes (see _digest)
         self.dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-        try:
-            self.dir.mkdir(parents=True, exist_ok=True)
-            probe = self.dir / f".probe-{os.getpid()}"
-            probe.write_text("")
-            probe.unlink()
-        except OSError:                     # no usable cache: a folder of this process's own, removed at exit
+        self.read_only: Path | None = None  # a cache that can be read but not written (entries come from it)
+        if not _writable(self.dir):         # new entries go to a folder of this process's own, removed at exit
+            if self.dir.is_dir() and os.access(self.dir, os.R_OK | os.X_OK):
+                self.read_only = self.dir   # (a shared or read-only cache still serves what it holds)
             self.dir = Path(tempfile.mkdtemp(prefix="kauthpy-collision-"))
             atexit.register(shutil.rmtree, self.dir, True)
+
+    def _entry(self, name: str, read):
+        """(file, read(file)) of the cache entry `name`: this cache's, else the read-only one's when it is
+        whole there; (this cache's file, None) when neither has it (compute it and write it there)."""
+        path = self.dir / name
+        found = read(path)
+        if found is None and self.read_only is not None:
+            shared = read(self.read_only / name)
+            if shared is not None:
+                return self.read_only / name, shared
+        return path, found
+
+    def _obj_entry(self, name: str, compute) -> tuple[Path, int]:
+        """(file, piece count) of the .obj entry `name`, written by compute(file) -> count when missing."""
+        known = self._checked.get(name)
+        if known is None:
+            path, kept = self._entry(name, _kept_pieces)
+            if kept is None:                # missing, or not whole and intact: computed again
+                kept = compute(path)
+            known = self._checked[name] = (path, kept)
+        return known
 
     def link_obj(self, link: Link, exact: bool = False) -> Path | None:
         """The .obj file of a link's convex pieces (computed on first use), or None if it has none.
@@ -110,22 +141,19 @@ class HullCache:
         Pieces of many vertices are simplified within `tolerance` (see `deviation`), unless exact.
         """
         tolerance = 0.0 if exact else self.tolerance
-        path = self.dir / f"link-{self._key(link, tolerance)}.obj"
-        kept = self._checked.get(path)
-        if kept is None:
-            kept = _kept_pieces(path)
-        if kept is not None:                # a whole file written by _write_obj (or computed anew)
-            self._checked[path] = kept
-            return path if kept else None
-        pieces = self._compute(link)
-        deviation = 0.0
-        if tolerance > 0:
-            simplified = [_simplify(p, tolerance) for p in pieces]
-            pieces = [p for p, _ in simplified]
-            deviation = max((d for _, d in simplified), default=0.0)
-        _write_obj(path, pieces, f"{_DEVIATION}{deviation!r}" if deviation > 0 else None)
-        self._checked[path] = len(pieces)
-        return path if pieces else None
+
+        def compute(path: Path) -> int:
+            pieces = self._compute(link)
+            deviation = 0.0
+            if tolerance > 0:
+                simplified = [_simplify(p, tolerance) for p in pieces]
+                pieces = [p for p, _ in simplified]
+                deviation = max((d for _, d in simplified), default=0.0)
+            _write_obj(path, pieces, f"{_DEVIATION}{deviation!r}" if deviation > 0 else None)
+            return len(pieces)
+
+        path, kept = self._obj_entry(f"link-{self._key(link, tolerance)}.obj", compute)
+        return path if kept else None
 
     def deviation(self, link: Link) -> float:
         """How far (metres) the link's convex pieces may lie inside its exact hulls (0: not simplified)."""
@@ -156,31 +184,31 @@ class HullCache:
         for v, f in pieces:
             h.update(np.ascontiguousarray(v, dtype=np.float64).tobytes())
             h.update(np.ascontiguousarray(f, dtype=np.int64).tobytes())
-        path = self.dir / f"{tag}-{h.hexdigest()[:24]}.obj"
-        if path not in self._checked:
-            if _kept_pieces(path) is None:
-                _write_obj(path, pieces)
-            self._checked[path] = len(pieces)
-        return path
+
+        def compute(path: Path) -> int:
+            _write_obj(path, pieces)
+            return len(pieces)
+
+        return self._obj_entry(f"{tag}-{h.hexdigest()[:24]}.obj", compute)[0]
 
     def triangles(self, link: Link) -> Triangles | None:
         """A link's collision triangles (`link_trimesh(link)`), kept on disk; None if it has none."""
-        path = self.dir / f"tris-{self._key(link, 0.0)}.npz"
-        kept = self._triangles.get(path)
+        name = f"tris-{self._key(link, 0.0)}.npz"
+        kept = self._triangles.get(name)
         if kept is None:
-            kept = _read_triangles(path)
+            path, kept = self._entry(name, _read_triangles)
             if kept is None:
                 mesh = link_trimesh(link)
                 kept = Triangles.of(mesh) if mesh is not None else Triangles(np.zeros((0, 3)),
                                                                               np.zeros((0, 3), np.int64))
                 _save_npz(path, {"vertices": kept.vertices, "faces": kept.faces})
-            self._triangles[path] = kept
+            self._triangles[name] = kept
         return kept if len(kept.faces) else None
 
     def solid_parts(self, link: Link, mesh: Triangles) -> tuple[list[tuple[Piece, Triangles]], Triangles | None]:
         """`solid_parts` of a link's collision triangles (`triangles(link)`), kept on disk."""
-        path = self.dir / f"solids-{self._key(link, 0.0)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-{MAX_SOLIDS}.npz"
-        kept = _read_solids(path)
+        path, kept = self._entry(f"solids-{self._key(link, 0.0)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-"
+                                 f"{MAX_SOLIDS}.npz", _read_solids)
         if kept is not None:
             solids, rest, plain = kept
             return ([], mesh) if plain else (solids, rest)
