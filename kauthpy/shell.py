@@ -85,35 +85,28 @@ class Kautham:
             raise ControlError(f"{what}: {rc.undefined(c)}", file=rc.file)
         return c if self.world.is_valid(rc.conf(c)) else None
 
-    def set_query(self, init, goal) -> bool:
-        """Set init and goal control vectors; False (nothing changed) if either is in collision."""
+    def _set_ends(self, **ends) -> bool:
+        """Set the query ends given (init, goal) when each is collision-free; else False, nothing changed."""
         p = self._need()
-        i, g = self._valid_controls(init, "init"), self._valid_controls(goal, "goal")
-        if i is None or g is None:
+        checked = {what: self._valid_controls(c, what) for what, c in ends.items()}
+        if any(c is None for c in checked.values()):
             return False
-        p.init, p.goal = i, g
+        for what, c in checked.items():
+            setattr(p, what, c)
         self._changed()
         return True
+
+    def set_query(self, init, goal) -> bool:
+        """Set init and goal control vectors; False (nothing changed) if either is in collision."""
+        return self._set_ends(init=init, goal=goal)
 
     def set_init(self, init) -> bool:
         """Replace the init control vector; False (nothing changed) if it is in collision."""
-        p = self._need()
-        i = self._valid_controls(init, "init")
-        if i is None:
-            return False
-        p.init = i
-        self._changed()
-        return True
+        return self._set_ends(init=init)
 
     def set_goal(self, goal) -> bool:
         """Replace the goal control vector; False (nothing changed) if it is in collision."""
-        p = self._need()
-        g = self._valid_controls(goal, "goal")
-        if g is None:
-            return False
-        p.goal = g
-        self._changed()
-        return True
+        return self._set_ends(goal=goal)
 
     def set_robot_controls(self, file: str | Path, init=None, goal=None) -> bool:
         """Load another robot control file (searched like the problem's) with a query in it: both init and
