@@ -122,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         "of at least 64 triangles. Since bc7f63b an obstacle's convex parts are kept on disk beside the "
         "robots' hulls: a warm run skips the welding, the parts and qhull (the sphere warm 10.5 -> 5.8 s, "
         "the soup 7.4 -> 5.1 s, Tiago 3.1 -> 2.7 s). "
-        "Since a19787c an obstacle's triangles are kept there too: a warm run reads no mesh file and "
+        "Since a19787c an obstacle's triangles are kept there too: a warm run parses no mesh file and "
         "imports neither trimesh nor scipy (1.3 s of imports here; warm before -> after: UR5 1.84 -> 0.47"
         " s, Tiago 2.68 -> 0.92 s, the sphere 5.82 -> 3.28 s, the soup 5.11 -> 2.38 s); what is left warm"
         " is the imports above, building pybullet's shapes and the compiled checker's tables.", ""])

@@ -41,6 +41,6 @@ class LazyModule:
 
 
 trimesh = LazyModule("trimesh", hold=True)
-spatial = LazyModule("scipy.spatial")
+spatial = LazyModule("scipy.spatial", hold=True)
 
 __all__ = ["LazyModule", "spatial", "trimesh"]

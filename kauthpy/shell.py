@@ -81,20 +81,31 @@ class Kautham:
         """The checked control vector c, or None when its configuration collides or is undefined."""
         rc = self.problem.robot_controls
         c = rc.check(c, what)
-        if rc.undefined(c) is not None:
-            raise ControlError(f"{what}: {rc.undefined(c)}", file=rc.file)
+        why = rc.undefined(c)
+        if why is not None:
+            raise ControlError(f"{what}: {why}", file=rc.file)
         return c if self.world.is_valid(rc.conf(c)) else None
 
     def _set_ends(self, **ends) -> bool:
         """Set the query ends given (init, goal) when each is collision-free; else False, nothing changed."""
         p = self._need()
-        checked = {what: self._valid_controls(c, what) for what, c in ends.items()}
+        try:
+            checked = {what: self._valid_controls(c, what) for what, c in ends.items()}
+        finally:
+            self._at_init()                 # checking moved the robots: back where they stand
         if any(c is None for c in checked.values()):
             return False
         for what, c in checked.items():
             setattr(p, what, c)
         self._changed()
+        self._at_init()
         return True
+
+    def _at_init(self) -> None:
+        """Put the robots at the query's init (where they stand between calls, see the README)."""
+        p = self.problem
+        if len(p.init) == p.robot_controls.size:     # (not while set_robot_controls swaps the control set)
+            self.world.set_conf(p.conf(p.init))
 
     def set_query(self, init, goal) -> bool:
         """Set init and goal control vectors; False (nothing changed) if either is in collision."""
@@ -117,20 +128,25 @@ class Kautham:
             raise KauthpyError(f"set_robot_controls: a control file path expected, found {file!r}")
         if (init is None) != (goal is None):
             raise KauthpyError("set_robot_controls: give both init and goal, or neither")
-        before = p.robot_controls, p.init, p.goal
+        before = p.robot_controls, p.init, p.goal, list(p.warnings)
+
+        def restore() -> None:
+            p.robot_controls, p.init, p.goal, p.warnings[:] = before
+            self._at_init()
+
         try:
             p.set_robot_controls(file)
             if init is None:
                 p.init = p.goal = np.full(p.robot_controls.size, 0.5)
+                self._changed()
                 ok = True
             else:
                 ok = self.set_query(init, goal)
         except BaseException:
-            p.robot_controls, p.init, p.goal = before
+            restore()
             raise
         if not ok:
-            p.robot_controls, p.init, p.goal = before
-        self._changed()
+            restore()
         return ok
 
     def control_names(self) -> list[str]:
@@ -156,11 +172,14 @@ class Kautham:
         from .planning import motion_problem
 
         p = self._need()
-        a, b = self._valid_controls(c1, "c1"), self._valid_controls(c2, "c2")
-        if a is None or b is None:
-            return False
-        mp = motion_problem(p, self.world, a, b)
-        return not validate_path(mp, np.stack([mp.init, mp.goal]), None)
+        try:
+            a, b = self._valid_controls(c1, "c1"), self._valid_controls(c2, "c2")
+            if a is None or b is None:
+                return False
+            mp = motion_problem(p, self.world, a, b)
+            return not validate_path(mp, np.stack([mp.init, mp.goal]), None)
+        finally:
+            self._at_init()
 
     # -- planner ----------------------------------------------------------------------------
     def set_planner(self, name: str) -> None:
@@ -182,11 +201,12 @@ class Kautham:
         if self.planner is None:
             raise KauthpyError("set_planner_parameter: no planner yet; open a problem or call set_planner() first")
 
-        def plain(k: str) -> str:
-            return k.strip().lstrip("_").strip()
+        from .motion.params import _canonical, param_specs
 
+        specs = param_specs(self.planner)
+        canon = _canonical(key, specs) or key    # an unknown key is refused by resolve_params below
         # one value per parameter: "Range", "_Range" and " Range" are the same key; the last set wins
-        trial = {k: v for k, v in self.params.items() if plain(k) != plain(key)}
+        trial = {k: v for k, v in self.params.items() if (_canonical(k, specs) or k) != canon}
         trial[key] = str(value)
         resolve_params(self.planner, trial, strict=True)
         self.params = trial

@@ -107,7 +107,15 @@ def test_bad_values_name_key_value_and_range(key, value, pattern):
 ])
 def test_values_ompl_would_refuse_or_never_finish_are_refused_first(planner, key, value):
     with pytest.raises(PlannerError, match=re.escape(f"'{key}'")):
-        resolve_params(planner, {key: value})
+        resolve_params(planner, {key: value}, strict=True)
+
+
+def test_a_file_asking_for_a_batch_bit_star_cannot_interrupt_is_warned_not_refused():
+    """Kautham runs such a file (its solve overruns the limit): a file's value is a warning, a user's an error."""
+    with pytest.warns(KauthpyWarning, match="above 10000"):
+        assert resolve_params("omplBITstar", {"Samples Per Batch": "100000"})["Samples Per Batch"] == 100000
+    with pytest.raises(PlannerError, match=r"valid range \[1, 4294967295\] integer"):
+        resolve_params("omplBITstar", {"Samples Per Batch": 2 ** 40})
 
 
 def test_integer_and_boolean_kinds():

@@ -215,3 +215,15 @@ def test_attach_and_pose_errors_name_what_there_is(k):
         k.attach_obstacle(0, 99, "two_rooms")
     with pytest.raises(KauthpyError, match="give no rotation"):
         k.set_obstacle_pos("two_rooms", [0, 0, 0, 1e300, 1e300, 1e300, 1])
+
+
+def test_the_robots_stand_at_the_init_after_queries_and_checks(k):
+    init = [0.2, 0.5, 0.25]
+    k.set_query(init, [0.8, 0.5, 0.25])
+    at_init = k.problem.conf(init)
+    for call in (lambda: k.set_goal([0.8, 0.5, 0.3]), lambda: k.set_init(ACROSS_THE_WALL),
+                 lambda: k.connect([0.3, 0.5, 0.25], [0.8, 0.5, 0.25])):
+        call()
+        assert np.allclose(k.world._row_now(), at_init)
+    from fractions import Fraction
+    assert k.check_collision([Fraction(1, 5), Fraction(1, 2), 0.25])[0]     # any real numbers

@@ -31,6 +31,12 @@ def catch_termination() -> None:
         signal.signal(signal.SIGINT, _interrupt)
 
 
+def reset() -> None:
+    """Forget earlier interrupts (a new command starts; main() may run several times in one process)."""
+    _INTERRUPTED.clear()
+    _TERMINATING.clear()
+
+
 def interrupted() -> bool:
     """Did a Ctrl-C, SIGTERM or SIGHUP arrive during this command (whatever became of it)?"""
     return bool(_INTERRUPTED or _TERMINATING)

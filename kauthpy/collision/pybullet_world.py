@@ -267,9 +267,14 @@ class PybulletWorld:
         cid = self._cid if cid is None else cid
         # from a cache file, never as lists: pybullet 3.2.7 keeps every uploaded vertex list for good
         # (about 58 KB per 300 vertices and world), while a mesh file is read and freed
-        path = self._hulls.write_obj([(mesh.vertices, mesh.faces)], tag="concave")
-        sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
-                                     physicsClientId=cid)
+        try:
+            path = self._hulls.write_obj([(mesh.vertices, mesh.faces)], tag="concave")
+            sid = p.createCollisionShape(p.GEOM_MESH, fileName=str(path), flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
+                                         physicsClientId=cid)
+        except ModelError:                  # no cache file can be written (a full disk): lists, kept for good
+            sid = p.createCollisionShape(p.GEOM_MESH, vertices=mesh.vertices.tolist(),
+                                         indices=mesh.faces.reshape(-1).tolist(),
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=cid)
         if sid < 0:
             raise ModelError(f"pybullet refused the collision mesh of {what}")
         return sid

@@ -8,6 +8,7 @@ joint values within the (soft) limits.  See kautham-formats.md §2.
 from __future__ import annotations
 
 import math
+import numbers
 import reprlib
 from dataclasses import dataclass
 
@@ -22,6 +23,14 @@ from .se3 import quat_mul
 _REPR = reprlib.Repr()
 _REPR.maxlist = _REPR.maxtuple = 12
 _REPR.maxstring = _REPR.maxother = 60
+
+
+def _as_floats(arr: np.ndarray) -> np.ndarray | None:
+    """An object array of real numbers as floats, or None when one does not fit a float."""
+    try:
+        return arr.astype(float)
+    except (OverflowError, TypeError, ValueError):
+        return None
 
 
 def _brief(value) -> str:
@@ -51,6 +60,9 @@ class ControlSet:
             arr = None if isinstance(controls, (str, bytes)) else np.asarray(controls)
         except (TypeError, ValueError, OverflowError):
             arr = None
+        if arr is not None and arr.dtype.kind == "O" and all(
+                isinstance(v, numbers.Real) and not isinstance(v, bool) for v in arr.reshape(-1)):
+            arr = _as_floats(arr)                    # Fraction, Decimal, huge ints: real numbers too
         if arr is None or arr.dtype.kind not in "iuf":
             raise ControlError(f"{wanted}, found {_brief(controls)}", file=self.file)
         if arr.ndim != 1:

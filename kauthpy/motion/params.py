@@ -10,6 +10,7 @@ Range, KPIECE's projection cell size).
 from __future__ import annotations
 
 import math
+import sys
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -37,6 +38,7 @@ class ParamSpec:
     setter: str | None = None  # OMPL method (C++ planners) or kauthpy planner attribute
     doc: str = ""
     lo_open: bool = False
+    soft_hi: float = INF  # above it: refused when set by a user (strict), a warning when a file says so
 
     def range_text(self) -> str:
         """The valid range as text, e.g. '(0, inf)' or '{0, 1}'."""
@@ -47,7 +49,10 @@ class ParamSpec:
         left = "(" if self.lo_open or self.lo == -INF else "["
         right = ")" if self.hi == INF else "]"
         kind = " integer" if self.kind == "int" else ""
-        return f"{left}{self.lo:g}, {self.hi:g}{right}{kind}"
+
+        def text(v: float) -> str:
+            return f"{int(v):d}" if self.kind == "int" and math.isfinite(v) else f"{v:g}"
+        return f"{left}{text(self.lo)}, {text(self.hi)}{right}{kind}"
 
     def coerce(self, raw: object, planner: str) -> float:
         """The value as a float, or PlannerError naming the key, the value and the valid range."""
@@ -72,16 +77,17 @@ class ParamSpec:
 
 MAX_BATCH = 10_000         # BIT*'s batches run whole: larger ones ignore the time limit for long
 MAX_SAMPLES = 1_000_000    # FMT*'s samples, drawn up front
-DBL_EPSILON = 2.220446049250313e-16
+DBL_EPSILON = sys.float_info.epsilon
 
 
 UINT_MAX = 2 ** 32 - 1      # OMPL's unsigned int setters take no more
 
 
-def _p(key, default, lo=-INF, hi=INF, kind="float", setter=None, doc="", lo_open=False) -> ParamSpec:
+def _p(key, default, lo=-INF, hi=INF, kind="float", setter=None, doc="", lo_open=False,
+       soft_hi=INF) -> ParamSpec:
     if kind == "int":
         hi = min(hi, UINT_MAX)
-    return ParamSpec(key, default, lo, hi, kind, setter, doc, lo_open)
+    return ParamSpec(key, default, lo, hi, kind, setter, doc, lo_open, soft_hi)
 
 
 def _bool(key, default, setter=None, doc="", only=None) -> ParamSpec:
@@ -167,9 +173,9 @@ RRTSTAR_KEYS = (
 
 BITSTAR_KEYS = (
     _p("Rewire Factor", 1.1, 0.0, INF, setter="setRewireFactor", lo_open=True),
-    _p("Samples Per Batch", 100.0, 1.0, MAX_BATCH, "int", setter="setSamplesPerBatch",
+    _p("Samples Per Batch", 100.0, 1.0, INF, "int", setter="setSamplesPerBatch", soft_hi=MAX_BATCH,
        doc="samples added per batch; BIT* looks at its time limit only between batches (10,000 on the UR5 "
-           "already run 1.3 s past a 1 s limit, 100,000 for minutes), hence the bound"),
+           "already run 1.3 s past a 1 s limit, 100,000 for minutes)"),
     _bool("Use K-Nearest (0/1)", 1.0, "setUseKNearest"),
     _bool("Pruning (0/1)", 1.0, "setPruning"),
     _p("Prune Threshold Fraction", 0.05, 0.0, 1.0, setter="setPruneThresholdFraction"),
@@ -179,7 +185,7 @@ BITSTAR_KEYS = (
 )
 
 FMT_KEYS = (
-    _p("Num Samples", 1000.0, 1.0, MAX_SAMPLES, "int", setter="setNumSamples",
+    _p("Num Samples", 1000.0, 1.0, INF, "int", setter="setNumSamples", soft_hi=MAX_SAMPLES,
        doc="samples FMT* draws before it searches (a million already take GBs of memory)"),
     _bool("Nearest K (0/1)", 1.0, "setNearestK"),
     _p("Radius Multiplier", 1.1, 0.0, INF, setter="setRadiusMultiplier", lo_open=True),
@@ -241,11 +247,19 @@ def resolve_params(planner: str, given: Mapping[str, object] | None, *, strict: 
         if canon is None:
             unknown.append(str(key))
             continue
+        spec = specs[canon]
         try:
-            out[canon] = specs[canon].coerce(raw, planner)
+            out[canon] = spec.coerce(raw, planner)
         except PlannerError as exc:
             exc.parameter = str(key)            # the key as given: where it came from can be told
             raise
+        if out[canon] > spec.soft_hi:
+            msg = (f"{planner}: parameter {spec.key!r} = {raw!r} is above {spec.soft_hi:g}: {spec.doc}")
+            if strict:
+                exc = PlannerError(msg)
+                exc.parameter = str(key)
+                raise exc
+            warnings.warn(msg, KauthpyWarning, stacklevel=stacklevel)
     if unknown:
         valid = ", ".join(repr(k) for k in specs)
         msg = f"{planner}: unknown parameter(s) {', '.join(repr(k) for k in unknown)}; valid keys: {valid}"

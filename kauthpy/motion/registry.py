@@ -92,7 +92,7 @@ def _ompl(name: str, cls_name: str, *, projection: bool = False):
                 getattr(planner, spec.setter)(value)
             except (RuntimeError, TypeError, ValueError, OverflowError) as exc:   # OMPL's refusal
                 err = PlannerError(f"{name}: parameter '{spec.key}' = {value!r} refused by OMPL's "
-                                   f"{cls_name}.{spec.setter}: {str(exc).splitlines()[0][:200]}")
+                                   f"{cls_name}.{spec.setter}: {(str(exc).splitlines() or [type(exc).__name__])[0][:200]}")
                 err.parameter = spec.key
                 raise err from None
         if projection:

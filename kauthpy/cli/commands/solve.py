@@ -110,8 +110,12 @@ class _StepLine(logging.Handler):
         try:
             level = "" if record.levelno < logging.WARNING else f"{record.levelname.lower()}: "
             print(f"      {level}{record.getMessage()}", flush=True)
-        except Exception:       # a message that does not format, or stdout gone: not the solve's failure
-            self.handleError(record)
+        except Exception as exc:    # a message that does not format, or stdout gone: not the solve's failure
+            try:
+                print(f"      warning: a plugin's log message could not be printed ({type(exc).__name__}: {exc}; "
+                      f"message {record.msg!r}, arguments {record.args!r})", file=sys.stderr)
+            except (OSError, ValueError):
+                pass
 
 
 @contextlib.contextmanager
