@@ -124,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
         "the soup 7.4 -> 5.1 s, Tiago 3.1 -> 2.7 s). "
         "Since a19787c an obstacle's triangles are kept there too: a warm run parses no mesh file and "
         "imports neither trimesh nor scipy (1.3 s of imports here; warm before -> after: UR5 1.84 -> 0.47"
-        " s, Tiago 2.68 -> 0.92 s, the sphere 5.82 -> 3.28 s, the soup 5.11 -> 2.38 s); what is left warm"
+        " s, Tiago 2.68 -> 0.82 s, the sphere 5.82 -> 2.88 s, the soup 5.11 -> 2.53 s); what is left warm"
         " is the imports above, building pybullet's shapes and the compiled checker's tables.", ""])
     return publish(HEADING, text, args.no_docs)
 
