@@ -193,7 +193,7 @@ class HullCache:
 
     def triangles(self, link: Link) -> Triangles | None:
         """A link's collision triangles (`link_trimesh(link)`), kept on disk; None if it has none."""
-        name = f"tris-{self._key(link, 0.0)}.npz"
+        name = f"tris-{self._key(link, None)}.npz"
         kept = self._triangles.get(name)
         if kept is None:
             path, kept = self._entry(name, _read_triangles)
@@ -207,7 +207,7 @@ class HullCache:
 
     def solid_parts(self, link: Link, mesh: Triangles) -> tuple[list[tuple[Piece, Triangles]], Triangles | None]:
         """`solid_parts` of a link's collision triangles (`triangles(link)`), kept on disk."""
-        path, kept = self._entry(f"solids-{self._key(link, 0.0)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-"
+        path, kept = self._entry(f"solids-{self._key(link, None)}-{SOLID_MIN_FACES}-{SOLID_MIN_SIZE!r}-"
                                  f"{MAX_SOLIDS}.npz", _read_solids)
         if kept is not None:
             solids, rest, plain = kept
@@ -218,8 +218,11 @@ class HullCache:
             return [], mesh
         return [(piece, Triangles.of(part)) for piece, part in solids], None if rest is None else Triangles.of(rest)
 
-    def _key(self, link: Link, tolerance: float) -> str:
-        h = hashlib.sha1(f"{CACHE_VERSION}|{self.decompose}|{tolerance!r}|"
+    def _key(self, link: Link, tolerance: float | None) -> str:
+        """The cache key of a link's geometry; tolerance None: of what depends on the triangles alone
+        (not on the decomposition or the simplification), shared by every HullCache setting."""
+        pieces = "triangles" if tolerance is None else f"{self.decompose}|{tolerance!r}"
+        h = hashlib.sha1(f"{CACHE_VERSION}|{pieces}|"
                          f"{getattr(meshes, 'COLLADA_CONVENTION', '')}|{getattr(meshes, 'SEGMENTS', '')}".encode())
         for g in link.collision:
             h.update(f"|{g.kind}|{g.size!r}|{g.scale!r}|".encode())
