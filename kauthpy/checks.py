@@ -135,12 +135,12 @@ def _served(registry, arities) -> list[str]:
 
     names = {action_key(k): k for k in arities} if arities is not None else {p.key: p.name for p in registry.plugins}
     out = []
-    for key, name in names.items():
+    for name in names.values():
         try:
             p = registry.get(name)
-        except ActionPluginError as e:
-            if registry.find(name) is not None or any(err.key == key for err in registry.errors):
-                out.append(f"{name} ({Path(e.file).name if e.file else 'a plugin file'} failed to load)")
+        except ActionPluginError as e:      # a file that failed to load names itself; "no plugin" names none
+            if e.file is not None:
+                out.append(f"{name} ({Path(e.file).name} failed to load)")
             continue
         out.append(f"{name} ({p.file.name}, {p.origin})")
     return out

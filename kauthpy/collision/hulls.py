@@ -5,6 +5,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import hashlib
+import io
 import os
 import shutil
 import tempfile
@@ -446,18 +447,28 @@ def _write_solids(path: Path, solids: list[tuple[Piece, trimesh.Trimesh]], rest:
 
 
 def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    """Write arrays to a cache file whole (a temporary file renamed), or not at all."""
+    """Write arrays to a cache file whole, or not at all (a full or read-only cache: computed again next time)."""
+    buf = io.BytesIO()
+    np.savez(buf, **arrays)
+    _cache_write(path, buf.getvalue())
+
+
+def _cache_write(path: Path, data: bytes) -> OSError | None:
+    """Write a cache entry whole (a temporary file, synced, renamed) or not at all; the OSError that
+    stopped it, if one did. Ctrl-C while writing leaves no temporary file either."""
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     try:
         with open(tmp, "wb") as fh:
-            np.savez(fh, **arrays)
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())           # a crash never leaves a renamed but empty file
         os.replace(tmp, path)
-    except OSError:                  # a full or read-only cache: computed again next time
+        return None
+    except BaseException as exc:
         with contextlib.suppress(OSError):
             tmp.unlink()
-    except BaseException:            # Ctrl-C while writing: no stray temporary file
-        with contextlib.suppress(OSError):
-            tmp.unlink()
+        if isinstance(exc, OSError):
+            return exc
         raise
 
 
@@ -545,23 +556,11 @@ def _write_obj(path: Path, pieces: list[Piece], header: str | None = None) -> No
         lines.extend(f"v {x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, float).tolist())
         lines.extend(f"f {a + base} {b + base} {c + base}" for a, b, c in np.asarray(f, int).tolist())
         base += len(v)
-    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    try:
-        body = ("\n".join(lines) + "\n").encode("ascii")
-        with open(tmp, "wb") as fh:
-            fh.write(body + _END + hashlib.sha1(body).hexdigest().encode("ascii") + b"\n")
-            fh.flush()
-            os.fsync(fh.fileno())           # a crash never leaves a renamed but empty file
-        os.replace(tmp, path)
-    except OSError as exc:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
+    body = ("\n".join(lines) + "\n").encode("ascii")
+    exc = _cache_write(path, body + _END + hashlib.sha1(body).hexdigest().encode("ascii") + b"\n")
+    if exc is not None:
         raise ModelError(f"cannot write the collision cache file {path}: {exc.strerror or exc}; free some space, "
-                         "remove what is in the way, or set KAUTHPY_CACHE to another folder") from None
-    except BaseException:               # Ctrl-C while writing: no stray temporary file
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
+                         "remove what is in the way, or set KAUTHPY_CACHE to another folder")
 
 
 def _read_obj(path: Path) -> list[Piece]:
