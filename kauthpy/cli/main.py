@@ -20,10 +20,27 @@ from .signals import catch_termination, interrupted, reset, stopped
 VERBOSE = "on an error, print the traceback too (the exit code stays the same)"
 
 
-def build_parser() -> argparse.ArgumentParser:
+class Parser(argparse.ArgumentParser):
+    """argparse's parser whose usage errors, when the command line asks for --json, also print
+    kauthpy's JSON error object on stdout (scripts read it as they read every other error)."""
+
+    json_errors = False
+
+    def error(self, message):
+        if self.json_errors:
+            try:
+                print(json.dumps({"ok": False, "exit_code": 2, "error": f"{self.prog}: {message}", "file": None,
+                                  "line": None, "element": None}, indent=2))
+            except (OSError, ValueError):
+                pass
+        super().error(message)
+
+
+def build_parser(json_errors: bool = False) -> argparse.ArgumentParser:
     """The argument parser with one subparser per module in kauthpy.cli.commands."""
-    parser = argparse.ArgumentParser(prog="kauthpy", description="Task-and-motion planning on "
-                                     "Kautham's file formats.", allow_abbrev=False)
+    parser = Parser(prog="kauthpy", description="Task-and-motion planning on Kautham's file formats.",
+                    allow_abbrev=False)
+    parser.json_errors = json_errors
     parser.add_argument("--version", action="version", version=f"kauthpy {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help=VERBOSE)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -36,6 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
         # also after the command; SUPPRESS keeps a -v given before it
         p.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS, help=VERBOSE)
         p.set_defaults(handler=mod.run)
+        p.json_errors = json_errors
     parser.commands = sub.choices          # name -> subparser, for errors in its own usage
     return parser
 
@@ -55,6 +73,31 @@ def _say(line: str) -> None:
         print(line, file=sys.stderr)
     except (OSError, ValueError):
         pass
+
+
+class _NamedStdout:
+    """sys.stdout whose write errors name it: `kauthpy plan ... > /dev/full` says 'standard output'."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def _named(self, exc: OSError) -> OSError:
+        return exc if exc.filename else type(exc)(exc.errno, exc.strerror, "standard output")
+
+    def write(self, text):
+        try:
+            return self.stream.write(text)
+        except OSError as exc:
+            raise self._named(exc) from None
+
+    def flush(self):
+        try:
+            return self.stream.flush()
+        except OSError as exc:
+            raise self._named(exc) from None
+
+    def __getattr__(self, name):
+        return getattr(self.stream, name)
 
 
 def _traceback(args) -> None:
@@ -87,8 +130,19 @@ def main(argv: list[str] | None = None) -> int:
     for name in ("stdout", "stderr"):
         if getattr(sys, name) is None:             # started with it closed (`>&-`): its text goes nowhere
             setattr(sys, name, open(os.devnull, "w"))
+    stdout = sys.stdout
+    sys.stdout = _NamedStdout(stdout)
     try:
-        parser = build_parser()
+        return _main(argv)
+    finally:
+        if isinstance(sys.stdout, _NamedStdout):
+            sys.stdout = stdout
+
+
+def _main(argv: list[str] | None) -> int:
+    try:
+        words = sys.argv[1:] if argv is None else argv
+        parser = build_parser(json_errors="--json" in words[:words.index("--")] if "--" in words else "--json" in words)
         args = parse(parser, argv)
     except KeyboardInterrupt:
         word, code = stopped()
@@ -99,7 +153,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     warnings.showwarning = _show_warning
     try:
-        return int(args.handler(args) or 0)
+        code = int(args.handler(args) or 0)
+        sys.stdout.flush()                 # a refusal to take the text is reported here, named
+        return code
     except KauthpyError as exc:
         _traceback(args)
         _say(f"error: {exc}")
