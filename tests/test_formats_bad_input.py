@@ -585,3 +585,14 @@ def test_a_mesh_name_too_long_is_named_with_its_reason(tmp_path, visual):
     files = scene(tmp_path, "urdf", f'<link name="l2">{BOX}</link>', new)
     e = expect(lambda: load_problem(files["problem"]), ModelError, files["urdf"], words="a name too long")
     assert long in e.message
+
+
+def test_a_fixed_joints_zero_axis_is_not_read_as_urdfdom_reads_none(tmp_path):
+    from kauthpy.model.robot import load_robot
+
+    path = tmp_path / "fixed.urdf"
+    path.write_text('<?xml version="1.0"?><robot name="r"><link name="a"><visual><geometry><box size="1 1 1"/>'
+                    '</geometry></visual></link><link name="b"><visual><geometry><box size="1 1 1"/></geometry>'
+                    '</visual></link><joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
+                    '<origin xyz="2 0 0"/><axis xyz="0 0 0"/></joint></robot>')
+    assert [link.joint_type for link in load_robot(path).links] == ["fixed", "fixed"]

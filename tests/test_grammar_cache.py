@@ -41,3 +41,23 @@ def test_the_cache_root_follows_kauthpy_cache_then_an_absolute_xdg_cache_home(mo
         assert cache_root() == Path.home() / ".cache" / "kauthpy"
     monkeypatch.setenv("KAUTHPY_CACHE", str(tmp_path / "mine"))
     assert cache_root() == tmp_path / "mine"
+
+
+def test_a_cache_entry_that_is_no_regular_file_is_passed_by(tmp_path, monkeypatch):
+    """A FIFO where the pickle goes would block the read forever: the parser is built instead."""
+    import os
+    import threading
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    grammar.lalr_parser(GRAMMAR)
+    (entry,) = (tmp_path / "kauthpy").glob("lark-*.cache")
+    entry.unlink()
+    os.mkfifo(entry)
+    out = []
+    t = threading.Thread(target=lambda: out.append(grammar.lalr_parser(GRAMMAR).parse("x").children), daemon=True)
+    t.start()
+    t.join(30)
+    if t.is_alive():                                 # unblock the reader before failing
+        with open(entry, "wb"):
+            pass
+    assert out == [["x"]]

@@ -413,3 +413,96 @@ def test_a_mesh_of_triangles_without_area_warns(tmp_path):
     path.write_bytes(_binary_stl([[[0, 0, 0], [1, 0, 0], [2, 0, 0]]]))
     with pytest.warns(UserWarning, match="have no area"):
         assert len(load_mesh(path).faces) == 1
+
+
+DAE = """<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="g" name="g"><mesh>
+      <source id="p"><float_array id="pa" count="12">{positions}</float_array>
+        <technique_common><accessor count="4" source="#pa" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor>
+        </technique_common></source>
+      <source id="n"><float_array id="na" count="3">nan nan nan</float_array>
+        <technique_common><accessor count="1" source="#na" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor>
+        </technique_common></source>
+      <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+      <triangles count="4"><input offset="0" semantic="VERTEX" source="#v"/><p>{indices}</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+"""
+POSITIONS, INDICES = "0 0 0 1 0 0 0 1 0 0 0 1", "0 1 2 0 1 3 0 2 3 1 2 3"
+PLY = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n" \
+      "element face 4\nproperty list uchar int vertex_indices\nend_header\n{v}\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 {f}\n"
+
+
+@pytest.mark.parametrize("name, data, words", [
+    ("nan.dae", DAE.format(positions="0 0 0 nan 0 0 0 1 0 0 0 1", indices=INDICES),
+     "line 6: <float_array id='pa'> holds the vertex coordinate 'nan'"),
+    ("big.dae", DAE.format(positions="0 0 0 1e400 0 0 0 1 0 0 0 1", indices=INDICES), "'1e400', not a finite number"),
+    ("negative.dae", DAE.format(positions=POSITIONS, indices="0 1 2 0 1 -2 0 2 3 1 2 3"),
+     "<p> holds the index -2; indices count from 0"),
+    ("overflow.stl", _ascii_stl(V3, "  vertex 0 0 1e400\n  vertex 1 0 0\n  vertex 0 1 0\n"),
+     "line 11: a vertex coordinate is not a finite number ('0 0 1e400')"),
+    ("nan.ply", PLY.format(v="0 0 0\n1 0 0\nnan 1 0\n0 0 1", f="1 2 3"), "a vertex coordinate is nan"),
+    ("negative.ply", PLY.format(v="0 0 0\n1 0 0\n0 1 0\n0 0 1", f="1 2 -2"), "a face names vertex -2; the file gives 4"),
+    ("nan.off", b"OFF\n4 4 0\n0 0 0\n1 0 0\nnan 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n",
+     "a vertex coordinate is nan"),
+    ("cut.stl", b"solid t\n" + FACET.format(V3).encode(), "has none (is it cut short?)"),
+])
+def test_what_trimesh_and_pycollada_would_drop_or_wrap_is_refused(tmp_path, name, data, words):
+    """Non-finite positions (pycollada, trimesh's processing) and negative indices (numpy) would
+    otherwise change the geometry silently."""
+    path = tmp_path / name
+    path.write_bytes(data.encode() if isinstance(data, str) else data)
+    assert words in refused(path).message
+
+
+@pytest.mark.parametrize("name, data, faces", [
+    ("nan_normal.stl", _ascii_stl(V3).replace(b"facet normal 0 0 1", b"facet normal nan nan nan"), 1),
+    ("inf_name.stl", _ascii_stl(V3).replace(b"solid t", b"solid inf"), 1),
+    ("bom.stl", b"\xef\xbb\xbf" + _ascii_stl(V3), 1),
+    ("cr.stl", _ascii_stl(V3).replace(b"\n", b"\r"), 1),
+    ("bom.obj", b"\xef\xbb\xbfv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", 1),
+    ("cr.obj", b"v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r", 1),
+    ("tabs.obj", b"v\t0 0 0\n  v 1 0 0\nv 0\t1 0\n\tf 1 2 3\n", 1),
+    ("nan_normals.dae", DAE.format(positions=POSITIONS, indices=INDICES).encode(), 4),
+])
+def test_files_exporters_write_load(tmp_path, name, data, faces):
+    """NaN facet normals, a solid named inf, a byte-order mark, CR line ends, tabs and indentation."""
+    path = tmp_path / name
+    path.write_bytes(data)
+    mesh = load_mesh(path)
+    assert len(mesh.faces) == faces and np.isfinite(mesh.vertices).all()
+    assert mesh.bounds.tolist() == [[0, 0, 0], [1, 1, 1 if faces == 4 else 0]]
+
+
+def test_a_comment_ended_by_a_lone_cr_ends_there_and_a_bom_is_no_token(tmp_path):
+    """Coin ends a comment at CR: the post after it is geometry, not comment."""
+    text = IV + "Separator { Cube { width 1 height 1 depth 1 } }\r# a post\rSeparator { Translation { " \
+                "translation 5 0 0 } Cube { width 1 height 1 depth 1 } }\r"
+    path = tmp_path / "cr.iv"
+    path.write_bytes(text.encode())
+    assert load_mesh(path).bounds[1][0] == pytest.approx(5.5)
+    bom = tmp_path / "bom.iv"
+    bom.write_bytes(b"\xef\xbb\xbf" + (IV + "Cube { width 1 height 1 depth 1 }\n").encode())
+    assert len(load_mesh(bom).faces) == 12
+
+
+@pytest.mark.parametrize("body, words", [
+    ("Translation { translation 1e400 0 0 }\nCube { }\n", ":3: the number 1e400 is beyond a double's range"),
+    ("Coordinate3 { point [ 0 0 0, 1 0 0,\n 0 1e400 0 ] }\nIndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] }\n",
+     ":4: Coordinate3.point: expected a finite number, found '1e400'"),
+])
+def test_an_inventor_number_beyond_a_double_is_named_with_its_line(tmp_path, body, words):
+    path = tmp_path / "big.iv"
+    path.write_text(IV + "\n" + body)
+    with pytest.raises(MeshError) as info:
+        load_mesh(path)
+    assert words in str(info.value)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import lark
 
-from ..fileio import cache_root
+from ..fileio import cache_root, regular
 
 
 def cache_dir() -> Path | None:
@@ -29,7 +29,10 @@ def lalr_parser(grammar: str, **options) -> lark.Lark:
         return lark.Lark(grammar, **options)
     key = hashlib.sha256(repr((grammar, sorted(options.items()), lark.__version__)).encode()).hexdigest()[:24]
     # a private folder (0700), not the shared temporary directory: lark's cache is a pickle
+    entry = folder / f"lark-{key}.cache"
+    if os.path.lexists(entry) and not regular(entry):   # a FIFO there would block the read forever
+        return lark.Lark(grammar, **options)
     try:
-        return lark.Lark(grammar, cache=str(folder / f"lark-{key}.cache"), **options)
+        return lark.Lark(grammar, cache=str(entry), **options)
     except (OSError, EOFError, ValueError):
         return lark.Lark(grammar, **options)

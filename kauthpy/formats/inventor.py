@@ -106,6 +106,8 @@ class Shape:
 
 def parse_inventor(text: str, file: str = "<string>") -> list[Shape]:
     """Parse Inventor/VRML text into the list of shapes it draws, in traversal order."""
+    # a byte-order mark is no token; a lone CR ends a line (and a comment) as in Coin's reader
+    text = text.removeprefix("\ufeff").replace("\r\n", "\n").replace("\r", "\n")
     mode = _mode(text, file)
     try:
         tree = _parser().parse(text)
@@ -375,6 +377,9 @@ class _Builder:
             if kind == "NUMBER":
                 text = item.value
                 num = int(text, 16) if "x" in text.lower() else float(text)
+                if not math.isfinite(num):       # 1e400 reads as inf
+                    raise MeshError(f"the number {text} is beyond a double's range", file=self.file,
+                                    line=item.line)
                 return _Value("num", num, item.line)
             if kind == "STRING":
                 return _Value("str", re.sub(r"\\(.)", r"\1", item.value[1:-1]), item.line)
@@ -521,15 +526,19 @@ def _parse_numlist(token, file: str, where: str) -> np.ndarray:
         text = re.sub(r"#[^\n]*", lambda m: " " * len(m.group()), text)
     parts = text.replace(",", " ").split()
     try:
-        return np.array(parts, dtype=np.float64)
+        values = np.array(parts, dtype=np.float64)
+        if np.isfinite(values).all():
+            return values
     except ValueError:
         pass
     for match in re.finditer(r"[^\s,]+", text):
         try:
-            float(match.group())
+            ok = math.isfinite(float(match.group()))
         except ValueError:
+            ok = False
+        if not ok:
             line = token.line + text.count("\n", 0, match.start())
-            raise MeshError(f"{where}: expected a number, found {match.group()!r}", file=file,
+            raise MeshError(f"{where}: expected a finite number, found {match.group()!r}", file=file,
                             line=line) from None
     raise AssertionError("unreachable")
 

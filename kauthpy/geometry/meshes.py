@@ -1,7 +1,7 @@
 """Mesh files and URDF primitives as trimesh triangle meshes in the file frame, with a parse cache.
 
 `load_mesh` and `load_mesh_parts` return fresh copies of cached meshes: callers may modify them.
-The cache is keyed by resolved path, modification time, size and COLLADA convention; the scale is
+The cache is keyed by resolved path, the file's content digest and COLLADA convention; the scale is
 applied to each copy, so one file is parsed once whatever scales it is used with.
 """
 
@@ -130,7 +130,10 @@ def collada_parts(path, convention: str | None = None) -> list[Part]:
     `offset` the offset 0, as Assimp does (obstacles/ioclab/.../steel_cupboard.dae needs this).
     """
     path = Path(path)
-    _safe_xml(path)                         # entities and DTDs are refused before pycollada parses it
+    root = _safe_xml(path)                  # entities and DTDs are refused before pycollada parses it
+    why = _collada_numbers(root)
+    if why:                                 # pycollada and trimesh would drop or wrap these silently
+        raise MeshError(f"cannot read COLLADA file: {why}", file=str(path))
     frame = collada_frame(path, convention)
     try:
         scene = trimesh.load_scene(str(path), file_type="dae")
@@ -154,6 +157,33 @@ def _safe_xml(path: Path):
     except KauthpyError as exc:
         where = f"line {exc.line}: " if exc.line else ""
         raise MeshError(f"cannot read COLLADA file: {where}{exc.message}", file=str(path)) from None
+
+
+def _collada_numbers(root) -> str | None:
+    """A vertex position that is no finite number, or a primitive's index below 0, in a COLLADA
+    tree (the first, with its line), or None.  Normals and other sources are not looked at."""
+    positions = {(i.get("source") or "").lstrip("#") for i in root.iterfind(".//{*}vertices/{*}input")
+                 if (i.get("semantic") or "").upper() == "POSITION"}
+    for source in root.iterfind(".//{*}source"):
+        if source.get("id") not in positions:
+            continue
+        for array in source.iterfind("{*}float_array"):
+            words = (array.text or "").split()
+            try:
+                values = np.array(words, dtype=np.float64)
+            except ValueError:
+                continue                     # a word: pycollada's own error names it
+            bad = np.flatnonzero(~np.isfinite(values))
+            if bad.size:
+                return (f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds the vertex coordinate "
+                        f"{words[int(bad[0])]!r}, not a finite number")
+    for tag in ("p", "vcount"):
+        for element in root.iter(f"{{*}}{tag}"):
+            words = (element.text or "").split()
+            negative = next((w for w in words if w.startswith("-")), None)
+            if negative is not None:
+                return f"line {element.sourceline}: <{tag}> holds the index {negative}; indices count from 0"
+    return None
 
 
 def _collada_problem(path: Path) -> str | None:
@@ -251,24 +281,33 @@ def _read_parts(path: Path, convention: str) -> tuple[Part, ...]:
     elif suffix == ".dae":
         parts = collada_parts(path, convention)
     else:
+        data, fixed = _mesh_bytes(path, suffix)
         layout = _LAYOUT_PROBLEMS.get(suffix)
-        why = layout(path, False) if layout is not None else None
+        why = layout(data, False) if layout is not None else None
         if why:                              # read before trimesh, which drops or wraps what is wrong
             raise MeshError(f"cannot read {suffix} file: {why}", file=str(path))
+        # trimesh's processing drops vertices that are not finite: PLY and OFF have no check of their own
+        options = {"process": suffix not in (".ply", ".off")}
+        if fixed:                            # a byte-order mark or lone CRs taken out: read from memory
+            options["resolver"] = trimesh.resolvers.FilePathResolver(str(path))
         try:
-            scene = trimesh.load_scene(str(path), file_type=suffix[1:])
+            scene = trimesh.load_scene(io.BytesIO(data) if fixed else str(path), file_type=suffix[1:], **options)
         except Exception as exc:  # trimesh's loaders raise many kinds of errors
-            why = layout(path, True) if layout is not None else None
+            why = layout(data, True) if layout is not None else None
             raise MeshError(f"cannot read {suffix} file: {why or exc}", file=str(path)) from None
         parts = _scene_parts(scene)
         if layout is not None and not any(len(mesh.faces) for mesh, _ in parts):
-            why = layout(path, True)
+            why = layout(data, True)
             if why:
                 raise MeshError(f"cannot read {suffix} file: {why}", file=str(path))
     parts = [(mesh, rgba) for mesh, rgba in parts if len(mesh.faces)]
     if not parts:
         raise MeshError("the file holds no triangles", file=str(path))
     for mesh, _ in parts:
+        faces, n = mesh.faces, len(mesh.vertices)
+        if faces.min() < 0 or faces.max() >= n:    # numpy would wrap a negative one silently
+            bad = int(faces.min()) if faces.min() < 0 else int(faces.max())
+            raise MeshError(f"a face names vertex {bad}; the file gives {n} (counted from 0)", file=str(path))
         reach = float(np.max(np.abs(mesh.vertices))) if len(mesh.vertices) else 0.0
         if not reach <= MAX_NUMBER:         # NaN, inf, or a scale or unit gone wrong
             raise MeshError(f"a vertex coordinate is {reach:g}; expected finite coordinates of at most "
@@ -285,24 +324,53 @@ class MeshWarning(UserWarning):
 
 
 _STL_RECORD = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
-_NON_FINITE = re.compile(rb"(?i)(?<![a-z_])[-+]?(nan|inf(inity)?)(?![a-z_])")
+_STL_VERTEX = re.compile(rb"(?im)^[ \t]*vertex[ \t]+([^\r\n]*)")
+_BOM = b"\xef\xbb\xbf"
+_LONE_CR = re.compile(rb"\r(?!\n)")
+_OBJ_BLANKS = re.compile(rb"\t|^[ \t]+\S", re.M)
+_OBJ_INDENT = re.compile(rb"^[ \t]+", re.M)
 
 
-def _stl_problem(path: Path, full: bool = True) -> str | None:
-    """What is wrong with an STL file's layout (a binary count that does not fit the file, facets
-    without 3 vertices, coordinates that are not finite numbers), or None. Without `full` an ASCII
-    file is only searched for non-finite numbers (a line-by-line read of a big file costs seconds)."""
+def _stl_binary(data: bytes) -> tuple[bool, int]:
+    """(whether an STL file's bytes are binary STL, the triangle count its header declares or -1)."""
+    count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
+    fits = count >= 0 and len(data) == 84 + 50 * count
+    solid = data.removeprefix(_BOM)[:5].lower() == b"solid"     # ASCII, or a binary header that starts so
+    return (not solid or (fits and b"facet" not in data[:4096])), count
+
+
+def _mesh_bytes(path: Path, suffix: str) -> tuple[bytes, bool]:
+    """A trimesh-read mesh file's bytes, and whether a text file's UTF-8 byte-order mark or lone CR
+    line ends (which trimesh's readers take for data) were taken out of them."""
     try:
         data = path.read_bytes()
     except OSError as exc:
-        return str(exc)
-    count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
-    fits = count >= 0 and len(data) == 84 + 50 * count
-    solid = data[:5].lower() == b"solid"          # ASCII, or a binary header that starts so
-    if not solid or (fits and b"facet" not in data[:4096]):
+        raise MeshError(f"cannot read file: {exc.strerror}", file=str(path)) from None
+    text = suffix in (".obj", ".off") or (suffix == ".stl" and not _stl_binary(data)[0])
+    if not text:
+        return data, False
+    bom, cr = data.startswith(_BOM), _LONE_CR.search(data) is not None
+    if bom:
+        data = data[len(_BOM):]
+    if cr:
+        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+    # OBJ separates with any blanks and may indent; trimesh's reader wants "v x y z" from the line's start
+    spaced = suffix == ".obj" and _OBJ_BLANKS.search(data) is not None
+    if spaced:
+        data = _OBJ_INDENT.sub(b"", data).replace(b"\t", b" ")
+    return data, bom or cr or spaced
+
+
+def _stl_problem(data: bytes, full: bool = True) -> str | None:
+    """What is wrong with an STL file's layout (a binary count that does not fit the file, facets
+    without 3 vertices, vertex coordinates that are not finite numbers), or None. Without `full` an
+    ASCII file's vertices are only checked for finite numbers (a line-by-line read of a big file costs
+    seconds)."""
+    binary, count = _stl_binary(data)
+    if binary:
         if count < 0:
             return f"a binary STL has an 84-byte header; the file has {len(data)} bytes"
-        if not fits:
+        if len(data) != 84 + 50 * count:
             held = (len(data) - 84) // 50
             return (f"the binary header declares {count} triangle(s) ({84 + 50 * count} bytes), the file has "
                     f"{len(data)} bytes ({held} whole triangles)")
@@ -311,12 +379,9 @@ def _stl_problem(path: Path, full: bool = True) -> str | None:
         if bad.size:
             return f"triangle {int(bad[0]) + 1} has a vertex coordinate that is not a finite number"
         return None
-    found = _NON_FINITE.search(data)
-    if found:
-        number = data.count(b"\n", 0, found.start()) + 1
-        return f"line {number}: a vertex coordinate is not a finite number ({found.group().decode()!r})"
-    if not full:
-        return None
+    found = _stl_non_finite(data)
+    if found or not full:
+        return found
     text = data.decode("latin-1")
     in_loop, vertices, loop_line = False, 0, 0
     for number, line in enumerate(text.splitlines(), 1):
@@ -340,17 +405,36 @@ def _stl_problem(path: Path, full: bool = True) -> str | None:
             in_loop = False
     if in_loop:
         return f"line {loop_line}: the file ends inside a facet's loop"
+    if not re.search(rb"(?im)^[ \t]*endsolid", data):
+        return "an ASCII STL ends with an 'endsolid' line; this one has none (is it cut short?)"
     return None
 
 
-def _obj_problem(path: Path, full: bool = True) -> str | None:
+def _stl_non_finite(data: bytes) -> str | None:
+    """The first ASCII STL vertex line with a coordinate that is no finite number (nan, inf, 1e400),
+    or None; facet normals are not looked at (exporters write nan ones for degenerate facets)."""
+    rows = _STL_VERTEX.findall(data)
+    try:
+        values = np.array(b" ".join(rows).split(), dtype=np.float64)
+    except ValueError:
+        return None                                  # a word among the numbers: the full read names it
+    if np.isfinite(values).all():
+        return None
+    for match in _STL_VERTEX.finditer(data):
+        try:
+            if np.isfinite(np.array(match.group(1).split(), dtype=np.float64)).all():
+                continue
+        except ValueError:
+            continue
+        number = data.count(b"\n", 0, match.start()) + 1
+        return f"line {number}: a vertex coordinate is not a finite number ({match.group(1).strip().decode()!r})"
+    return None
+
+
+def _obj_problem(data: bytes, full: bool = True) -> str | None:
     """What is wrong with an OBJ file's vertices and face indices (OBJ counts from 1; -1 is the last
     vertex so far; 0 names none), or None."""
-    try:
-        text = path.read_text(errors="replace")
-    except OSError as exc:
-        return str(exc)
-    lines = text.splitlines()
+    lines = data.decode("utf-8", errors="replace").splitlines()
     total, vertices = sum(1 for line in lines if line.startswith("v ")), 0
     for number, line in enumerate(lines, 1):
         if line.startswith("v "):
@@ -374,15 +458,12 @@ def _obj_problem(path: Path, full: bool = True) -> str | None:
     return None
 
 
-def _off_problem(path: Path, full: bool = True) -> str | None:
+def _off_problem(data: bytes, full: bool = True) -> str | None:
     """What is wrong with an OFF file's layout (header counts, vertex rows, face indices), or None
     (only looked at after trimesh failed: `full` False finds nothing)."""
     if not full:
         return None
-    try:
-        text = path.read_text(errors="replace")
-    except OSError as exc:
-        return str(exc)
+    text = data.decode("utf-8", errors="replace")
     rows = [(k + 1, line.split("#")[0].split()) for k, line in enumerate(text.splitlines())]
     rows = [(k, r) for k, r in rows if r]
     if not rows or not rows[0][1][0].upper().endswith("OFF"):

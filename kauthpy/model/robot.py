@@ -178,7 +178,9 @@ def build_robot(spec: UrdfSpec, scale: float = 1.0) -> RobotModel:
                              "would leave it unlinked)", file=file, line=j.line, element="joint")
         axis = np.array(j.axis, dtype=float)
         norm = np.linalg.norm(axis)
-        if norm == 0:
+        if norm == 0 and j.type == "fixed":
+            axis, norm = np.array([1.0, 0.0, 0.0]), 1.0      # urdfdom does not read a fixed joint's axis
+        elif norm == 0:
             raise ModelError(f"joint '{j.name}' has a zero axis", file=file, line=j.line, element="axis")
         axis = axis / norm
         lower, upper = j.soft if j.soft is not None else (j.lower, j.upper)
