@@ -52,9 +52,8 @@ def _planner(problem, report: CheckReport) -> None:
     name = problem.planner.name
     try:
         get_planner(name)
-    except KauthpyError as e:
-        e.file, e.line, e.element = str(problem.file), problem.planner.line, "Name"
-        report.errors.append(e)
+    except PlannerError as e:
+        report.errors.append(located(e, problem, name, {}))
         return
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")

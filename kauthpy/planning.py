@@ -10,9 +10,10 @@ import numpy as np
 from .collision.pybullet_world import PybulletWorld
 from .errors import PlannerError, QueryError
 from .model.problem import Problem
-from .motion.params import resolve_params
+from .motion.params import KauthpyWarning, resolve_params
 from .motion.planner import prepare_tables, solve
 from .motion.problem import MotionProblem, RobotLayout
+from .motion.registry import get_planner
 from .motion.result import MotionResult
 from .motion.validate import validate_path
 
@@ -115,11 +116,25 @@ def planner_params(problem: Problem) -> dict[str, str]:
     return {k: v for k, v, _ in problem.planner.params}
 
 
-def located(exc: PlannerError, problem: Problem, planner: str, overrides) -> PlannerError:
-    """A planner error about one of the problem file's own parameters, placed at its <Parameter>."""
+def inherited_params(problem: Problem, planner: str) -> tuple[dict[str, str], list[str]]:
+    """The file's planner parameters that another planner has too, and the keys it lacks."""
+    from .motion.params import _canonical, param_specs
+
+    specs = param_specs(planner)
+    own = planner_params(problem)
+    return ({k: v for k, v in own.items() if _canonical(k, specs)},
+            [k for k in own if not _canonical(k, specs)])
+
+
+def located(exc: PlannerError, problem: Problem, planner: str, overrides, inherit: bool = False) -> PlannerError:
+    """A planner error about the problem file's own planner, placed at its <Name>, or about one of
+    its own parameters (the file's planner's, or inherited by another), placed at its <Parameter>."""
     key = getattr(exc, "parameter", None)
     given = {str(k).lstrip("_") for k in (overrides or {})}
-    if exc.file is None and planner == problem.planner.name and key is not None and key.lstrip("_") not in given:
+    own = planner == problem.planner.name
+    if exc.file is None and own and getattr(exc, "planner_name", None) == planner:
+        exc.file, exc.line, exc.element = str(problem.file), problem.planner.line, "Name"
+    elif exc.file is None and (own or inherit) and key is not None and key.lstrip("_") not in given:
         line = next((ln for k, _, ln in problem.planner.params if k.lstrip("_") == key.lstrip("_")), None)
         if line is not None:
             exc.file, exc.line, exc.element = str(problem.file), line, "Parameter"
@@ -129,17 +144,31 @@ def located(exc: PlannerError, problem: Problem, planner: str, overrides) -> Pla
 def plan(problem: Problem, *, planner: str | None = None, params: dict | None = None,
          time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
          world: PybulletWorld | None = None, init_controls=None, goal_controls=None,
-         time_cap: float | None = None) -> PlanOutcome:
+         time_cap: float | None = None, inherit: bool = False) -> PlanOutcome:
     """Solve the problem's query (or the given one) and re-validate the path independently.
 
-    time_cap: at most these seconds, whatever the time limit (a TAMP run's remaining budget)."""
+    A planner other than the file's starts from its defaults, as Kautham's setPlannerByName does,
+    or with inherit from the file's parameters it has too (`kauthpy plan --planner`; a warning
+    names those it lacks).  time_cap: at most these seconds, whatever the time limit (a TAMP run's
+    remaining budget)."""
+    name = planner or problem.planner.name
+    try:
+        get_planner(name)                       # before any work, and placed at the file's <Name>
+    except PlannerError as exc:
+        raise located(exc, problem, name, params) from None
     own = world is None
     world = world or PybulletWorld(problem)
     try:
         mp = motion_problem(problem, world, init_controls, goal_controls)
-        name = planner or problem.planner.name
-        # the file's parameters belong to the file's planner; another planner starts from defaults
-        merged = dict(planner_params(problem)) if name == problem.planner.name else {}
+        merged = {}
+        if name == problem.planner.name:
+            merged = dict(planner_params(problem))
+        elif inherit:
+            merged, lacks = inherited_params(problem, name)
+            if lacks:
+                warnings.warn(f"{name} has no {', '.join(lacks)}: the file's value{'s' if len(lacks) > 1 else ''} "
+                              f"for {problem.planner.name} {'are' if len(lacks) > 1 else 'is'} not used",
+                              KauthpyWarning, stacklevel=2)
         if params:
             resolve_params(name, params, strict=True)   # user overrides: unknown keys are errors
             merged.update(params)
@@ -152,7 +181,7 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
         try:
             result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
         except PlannerError as exc:
-            raise located(exc, problem, name, params) from None
+            raise located(exc, problem, name, params, inherit) from None
         failures = []
         if result.path is not None and len(result.path):
             with world.pybullet_only():        # a second implementation of every check

@@ -407,3 +407,47 @@ def test_a_closed_stdout_or_stderr_is_no_internal_error(tmp_path, closed, argv, 
     r = subprocess.run(line, shell=True, capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert r.returncode == code and "internal error" not in r.stderr, r.stderr
     assert (tmp_path / "out.xml").exists() == (code == 0)
+
+
+def _relocated(tmp_path, text: str):
+    """A variant of the example problem in tmp_path whose model and control paths still resolve."""
+    bad = tmp_path / "variant.xml"
+    bad.write_text(text.replace('"models/', f'"{EXAMPLE.parent}/models/').replace("../controls/", f"{ROOT}/controls/"))
+    return bad
+
+
+@pytest.mark.parametrize("extra", [[], ["--param", "Range=0.2"]])
+def test_an_unsupported_planner_in_the_file_is_placed_at_its_name_by_plan_as_by_check(tmp_path, extra):
+    text = EXAMPLE.read_text().replace("<Name>omplRRTConnect</Name>", "<Name>omplpRRT</Name>")
+    bad = _relocated(tmp_path, text)
+    line = text[:text.index("<Name>")].count("\n") + 1
+    for command in (["check", bad], ["plan", bad, *extra]):
+        r = run(*command)
+        assert r.returncode == 2 and f"{bad}:{line} <Name>: planner 'omplpRRT' is not supported" in r.stderr, r.stderr
+    r = run("plan", EXAMPLE, "--planner", "omplFoo")           # the user's choice: not the file's fault
+    assert r.returncode == 2 and "'omplFoo' is unknown" in r.stderr and str(EXAMPLE) not in r.stderr
+
+
+def test_a_usage_error_with_json_still_prints_the_json_error_object():
+    r = run("plan", EXAMPLE, "--time", "abc", "--json")
+    assert r.returncode == 2 and "expected a number, found 'abc'" in r.stderr
+    d = json.loads(r.stdout)
+    assert d["ok"] is False and d["exit_code"] == 2 and "--time: expected a number" in d["error"]
+    r = run("plan", EXAMPLE, "--time", "abc")
+    assert r.returncode == 2 and r.stdout == ""
+
+
+def test_a_full_stdout_is_named(tmp_path):
+    line = f"{sys.executable} -m kauthpy.cli.main conf {EXAMPLE} --controls '0.2 0.5 0.25' > /dev/full"
+    r = subprocess.run(line, shell=True, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert r.returncode == 2 and r.stderr.strip() == "error: standard output: No space left on device", r.stderr
+
+
+def test_another_planner_keeps_the_files_parameters_it_has(capsys):
+    assert main(["plan", str(EXAMPLE), "--seed", "3", "--planner", "omplRRT", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["params"]["_Max Planning Time"] == 5.0 and d["params"]["Range"] == 0.1
+    main(["plan", str(EXAMPLE), "--seed", "3", "--planner", "omplPRM", "--time", "0.5", "--json"])
+    out, err = capsys.readouterr()
+    assert "warning: omplPRM has no Range: the file's value for omplRRTConnect is not used" in err
+    assert json.loads(out)["params"]["_Simplify Solution"] == 2.0

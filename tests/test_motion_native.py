@@ -207,3 +207,48 @@ def test_a_free_flying_body_runs_ompls_own_planner_on_the_full_space(planner, lo
     assert np.array_equal(runs[1].raw_path, r.raw_path)              # seeded: the same path again
     assert solve(mp, planner, params, seed=2, resolution="kautham", time_limit=0.05,
                  backend="python").backend == "kauthpy"
+
+
+BOX_PLANNERS = ["omplKPIECE", "omplLBKPIECE", "omplFMT", "omplBITstar"]
+
+
+@pytest.mark.parametrize("planner", BOX_PLANNERS)
+def test_box_sampling_planners_run_on_the_reduced_space_and_stay_on_the_control_image(planner, loaded):
+    """OMPL's own sampler of the reduced box is Kautham's control-set sampler: KPIECE1, LBKPIECE1,
+    FMT* and BIT* plan the s-passage, whose 2 controls reach 2 of the 5 dimensions of its full box."""
+    pr, _, mp = loaded(SPASSAGE)
+    lay = Layout(mp.robots)
+    red = reduce_problem(mp, lay)
+    limit = 0.5 if planner == "omplBITstar" else 10.0
+    runs = [solve(mp, planner, {"_Max Planning Time": limit}, seed=4, time_limit=limit) for _ in range(2)]
+    r = runs[0]
+    assert r.backend == BACKEND and r.solved, (r.backend, r.status, r.notes)
+    assert np.array_equal(r.raw_path[0], mp.init) and np.array_equal(r.raw_path[-1], mp.goal)
+    assert validate_path(mp, r.raw_path, r.edge_resolution) == []
+    assert validate_path(mp, r.path, r.edge_resolution) == []
+    for q in r.raw_path[1:-1]:          # every state is the conf of controls: on the image
+        np.testing.assert_allclose(red.conf(red.reduced(q)), q, rtol=0, atol=1e-9)
+    assert r.collision_checks > 0
+    if planner != "omplBITstar":        # BIT* improves until the clock stops: not repeatable
+        assert np.array_equal(runs[1].raw_path, r.raw_path) and runs[1].collision_checks == r.collision_checks
+    if planner in ("omplKPIECE", "omplLBKPIECE"):
+        assert r.params["Cell Size"] > 0    # the reduced projection's default cells, reported
+
+
+def test_box_sampling_planners_are_still_refused_where_the_map_does_not_reduce(loaded):
+    _, _, mp = loaded(SPASSAGE)
+    with pytest.raises(PlannerError, match="2-dimensional part of the 5-dimensional box, and kauthpy's reduced "
+                                           "space of the controls is not used with backend 'python'"):
+        solve(mp, "omplFMT", {}, seed=1, time_limit=0.2, backend="python")
+    _, _, coupled = loaded("coupledminicubes/OMPL_RRTStar_2mincubes-wall_xy.xml")
+    with pytest.raises(PlannerError, match="no exact reduced box .*planners that sample the control set"):
+        solve(coupled, "omplKPIECE", {}, seed=1, time_limit=0.2)
+
+
+def test_bit_star_on_a_compound_reduced_space_is_a_clear_refusal(loaded):
+    """BIT*'s informed sampler takes one RealVector (or SE3) space; two robots make a compound one."""
+    _, _, mp = loaded("chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml")
+    with pytest.raises(PlannerError, match="omplBITstar .*cannot plan in this space: PathLengthDirectInfSampler.*"
+                                           "alternatives: omplRRTConnect") as e:
+        solve(mp, "omplBITstar", {}, seed=1, time_limit=0.2)
+    assert "omplBITstar," not in str(e.value).split("alternatives:")[1]

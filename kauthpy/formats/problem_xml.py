@@ -46,7 +46,7 @@ class PlannerSpec:
 
     name: str
     params: tuple[tuple[str, str, int], ...]    # (key, value text, line)
-    line: int
+    line: int                                   # of its <Name>
 
 
 @dataclass(frozen=True)
@@ -206,7 +206,7 @@ def parse_problem(path: str | Path) -> ProblemSpec:
                          f"{first}); the last one counts")
         params.append((key, text, p.sourceline))
     params = tuple(params)
-    planner = PlannerSpec(pname, params, planner_el.sourceline)
+    planner = PlannerSpec(pname, params, name_el.sourceline)
     queries_el = child(planner_el, "Queries")
     qs = children(queries_el, "Query") if queries_el is not None else []
     if not qs:

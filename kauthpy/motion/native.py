@@ -1,4 +1,4 @@
-"""OMPL's C++ RRT / RRTConnect on an exact reduced space, for axis-separable affine control maps.
+"""OMPL's C++ planners on an exact reduced space, for axis-separable affine control maps.
 
 The ompl 2.0.1 wheel cannot give a C++ planner Kautham's control-space state sampler (no
 StateSpace.setStateSamplerAllocator).  When the control map is axis-separable affine, it does not
@@ -16,6 +16,13 @@ Python MotionValidator, rows as Python lists, segments counted by OMPL's validSe
 leaves given the full leaves' lengths), so segment counts, check order and counts are the Python
 planners' and the independent validator's.  Everything else (sampling, nearest neighbours, tree bookkeeping)
 runs in C++.
+
+The box-sampling planners (KPIECE1, LBKPIECE1, BIT*, FMT*: OMPL's own uniform sampler is all they
+can use with this wheel) run here too: on the reduced space that sampler draws Kautham's
+control-set sampler, so they explore the control-set image and nothing else.  KPIECE1 and LBKPIECE1
+ask for the last valid state of a motion, which a Python MotionValidator cannot answer, so these
+four keep OMPL's DiscreteMotionValidator, counting on the reduced leaves' lengths (the full
+leaves', or finer where a leaf is shorter than its segment).
 """
 
 from __future__ import annotations
@@ -31,11 +38,14 @@ from ompl import geometric as og
 from kauthpy.errors import PlannerError
 from kauthpy.model.controls import ControlSet, base_pose
 from kauthpy.motion.problem import MotionProblem
+from kauthpy.motion.projection import CoordinateProjection
+from kauthpy.motion.registry import PlannerEntry, alternatives, apply_parameters
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.space import DBL_EPS, CheckCounter, Layout, MotionChecker, _capsule
 
 BACKEND = "ompl-reduced"
 NATIVE_CLASSES = {"omplRRTConnect": "RRTConnect", "omplRRT": "RRT"}
+FINEST_FRACTION = 1.0 - 1e-6   # OMPL takes a longest valid segment below the extent only
 MIN_ACCEPTANCE = 0.1   # below it Kautham's 100 draws could run out (0.9^100 ~ 3e-5): keep Python
 ZERO = 1e-12           # conf coefficients this small (relative) are rounding of a rotation, not a control
 COUPLING = 1e-9        # a second control this weak on a conf number (relative) is a rotation's rounding
@@ -349,7 +359,7 @@ def reduced_free(table: RowTable) -> Callable[[list], bool | None]:
 class ReducedSpace:
     """The OMPL space of a Reduction: RealVector leaves (weighted compound), box bounds, a codec."""
 
-    def __init__(self, red: Reduction, lengths: dict[str, float] | None = None):
+    def __init__(self, red: Reduction, lengths: dict[str, float] | None = None, *, counts: bool = False):
         self.red = red
         spaces = []
         for leaf in red.leaves:
@@ -377,6 +387,10 @@ class ReducedSpace:
         fractions = [lengths[leaf.name] / e if e > 0 else math.inf
                      for e, leaf in zip(extents, red.leaves)] if lengths is not None else []
         self.counts_native = bool(fractions) and all(0.0 < f < 1.0 for f in fractions)
+        self.finer = counts and bool(fractions) and not self.counts_native
+        if self.finer:       # OMPL's own counting is asked for: a leaf too short for its length counts finer
+            fractions = [min(f, FINEST_FRACTION) for f in fractions]
+            self.counts_native = True
         if self.counts_native:
             for rv, f in zip(spaces, fractions):
                 rv.setLongestValidSegmentFraction(f)
@@ -531,43 +545,76 @@ class NativeOutcome:
     difference: float
     num_states: int
     table: bool = False          # did a slice table decide the states (TableMotionValidator)
+    finer: bool = False          # edges counted finer than the planner's resolution (a short leaf)
+    cell_size: float | None = None   # the projection's cell size (KPIECE family)
 
 
-def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem: MotionProblem,
+class ReducedProjection(CoordinateProjection):
+    """KPIECE's projection on a reduced space: its first three coordinates (robot 0's position axes,
+    then its joints, in the full space's units), cells of their box / 20 unless given."""
+
+    def __init__(self, rsp: ReducedSpace, cell_size: float | None = None):
+        k = min(3, rsp.red.dim)
+        super().__init__(rsp.space, rsp.red.dim, np.arange(k), (rsp.high - rsp.low)[:k], cell_size)
+
+
+def _build(entry: PlannerEntry, si, rsp: ReducedSpace, p: dict, layout: Layout, keep: list):
+    """The C++ planner of entry on the reduced space, with the file's parameters."""
+    cls = NATIVE_CLASSES.get(entry.name, entry.ompl_class)
+    planner = getattr(og, cls)(si)
+    if entry.name in NATIVE_CLASSES:
+        if cls == "RRT":
+            planner.setGoalBias(float(p["Goal Bias"]))
+    else:
+        apply_parameters(entry.name, cls, planner, p)
+        if "Cell Size" in p:
+            pe = ReducedProjection(rsp, p.get("Cell Size"))
+            planner.setProjectionEvaluator(pe)
+            keep.append(pe)
+    if hasattr(planner, "setRange"):
+        rng = float(p.get("Range") or 0.0)
+        # 0: OMPL's automatic Range, from the full space's extent
+        planner.setRange(rng if rng > 0 else layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION)
+    return planner
+
+
+def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, problem: MotionProblem,
                layout: Layout, checker: MotionChecker, counter: CheckCounter) -> NativeOutcome:
     """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
-    rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)})
+    python_mv = entry.name in NATIVE_CLASSES
+    rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)},
+                       counts=not python_mv)
     si = rsp.si
     table = checker.table
-    if table is not None:
-        free = reduced_free(table)
-        mv = TableMotionValidator(si, rsp, checker, free)
-    else:
-        free = None
-        mv = ReducedMotionValidator(si, rsp, checker)
+    free = reduced_free(table) if table is not None else None
+    mv = None
+    if python_mv:
+        mv = (TableMotionValidator(si, rsp, checker, free) if table is not None
+              else ReducedMotionValidator(si, rsp, checker))
+        si.setMotionValidator(mv)
     si.setStateValidityChecker(validity_fn(rsp, checker, counter, free))
-    si.setMotionValidator(mv)
     ss = og.SimpleSetup(si)
     start, goal = rsp.state(problem.init), rsp.state(problem.goal)
     ss.setStartAndGoalStates(start, goal)
-    if table is None:
+    if isinstance(mv, ReducedMotionValidator):
         mv.known.update({k: v.tolist() for k, v in rsp.exact.items()})
-    cls = NATIVE_CLASSES[planner_name]
-    planner = getattr(og, cls)(si)
-    rng = float(p.get("Range") or 0.0)
-    # 0: OMPL's automatic Range, from the full space's extent
-    planner.setRange(rng if rng > 0 else layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION)
-    if cls == "RRT":
-        planner.setGoalBias(float(p["Goal Bias"]))
+    keep: list = []
+    planner = _build(entry, si, rsp, p, layout, keep)
     ss.setPlanner(planner)
     try:
-        ss.setup()
-        counter.calls = 0
-        ps = ss.solve(limit)
+        try:
+            ss.setup()
+            counter.calls = 0
+            ps = ss.solve(limit)
+        except RuntimeError as e:  # an OMPL exception: the planner cannot use this space
+            raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: "
+                               f"{str(e).strip()}; supported alternatives: {alternatives(entry.name)}") from None
         solve_time = float(ss.getLastPlanComputationTime())
-        pd = ob.PlannerData(si)
-        ss.getPlannerData(pd)
-        n = int(pd.numVertices())
+        n = 0
+        if entry.ompl_class != "BITstar":  # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
+            pd = ob.PlannerData(si)
+            ss.getPlannerData(pd)
+            n = int(pd.numVertices())
         name = ps.getStatus().name
         path, exact, diff = None, False, math.nan
         if ss.haveSolutionPath():
@@ -575,11 +622,13 @@ def run_native(planner_name: str, red: Reduction, p: dict, limit: float, problem
             path = np.array([rsp.conf(sp.getState(i)) for i in range(sp.getStateCount())])   # ends exact
             exact = ss.haveExactSolutionPath()
             diff = float(ss.getProblemDefinition().getSolutionDifference())
-        return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None)
+        cell = float(planner.getProjectionEvaluator().getCellSizes()[0]) if keep else None
+        return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None, rsp.finer, cell)
     finally:
         ss.clear()
-        mv.rsp = mv.checker = None          # break the Python -> SpaceInformation -> validator cycle
-        mv.known = mv.free = None
+        if mv is not None:
+            mv.rsp = mv.checker = None          # break the Python -> SpaceInformation -> validator cycle
+            mv.known = mv.free = None
 
 
-__all__ = ["BACKEND", "NATIVE_CLASSES", "Reduction", "reduce_problem", "run_native", "uniform_box"]
+__all__ = ["BACKEND", "NATIVE_CLASSES", "ReducedProjection", "Reduction", "reduce_problem", "run_native", "uniform_box"]

@@ -25,7 +25,7 @@ from kauthpy.motion.native import (BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, re
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
-from kauthpy.motion.registry import PlannerEntry, available, cpp_twin, get_planner
+from kauthpy.motion.registry import PlannerEntry, alternatives, available, cpp_twin, get_planner
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
@@ -181,31 +181,33 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     vsampler = ValidSampler(cmap, checker, rng, kind)
     installed = install_samplers(osp.space, osp.si, sampler, vsampler, layout.dim)
 
-    if not entry.samples_control_set and not installed["state_sampler"]:
+    reduction = None
+    box_planner = not entry.samples_control_set and not installed["state_sampler"]
+    reducible = entry.name in NATIVE_CLASSES or box_planner
+    why = (reduce_problem(problem, layout) if reducible else
+           f"{planner} has no C++ counterpart on the reduced space")
+    if backend != "python" and not isinstance(why, str):
+        reduction = why             # OMPL's C++ planner on the exact reduced space (native.py)
+    elif box_planner:
         rank, box_dim = control_image_rank(cmap, layout, rng)
         if rank < box_dim:
             msg = (f"{planner} (ompl {entry.ompl_class}) samples the whole SE3 x R^n box: this ompl wheel binds no "
-                   f"StateSpace.setStateSamplerAllocator to give it Kautham's control-set sampler, and this "
+                   f"StateSpace.setStateSamplerAllocator to give it Kautham's control-set sampler, this "
                    f"problem's controls reach a {rank}-dimensional part of the {box_dim}-dimensional box")
+            msg += (", and kauthpy's reduced space of the controls is not used with backend 'python'"
+                    if not isinstance(why, str) else f", and its control map has no exact reduced box ({why})")
             if box_sampling == "refuse":
                 alts = ", ".join(n for n, e in available().items() if e.samples_control_set)
                 raise PlannerError(msg + f"; planners that sample the control set: {alts}")
             notes.append(msg + "; run anyway (box_sampling='allow'), the path may leave the control set")
-
-    reduction = None
-    if backend != "python":
-        why = (reduce_problem(problem, layout) if entry.name in NATIVE_CLASSES else
-               f"{planner} has no C++ counterpart on the reduced space (only {', '.join(NATIVE_CLASSES)})")
-        if not isinstance(why, str):
-            reduction = why
-        else:
-            box = uniform_box(problem, layout) if entry.name in NATIVE_CLASSES else why
-            if box is None:
-                entry = cpp_twin(entry)     # OMPL's own sampler is Kautham's here: its C++ planner, full space
-            elif backend == "native":
-                raise PlannerError(f"no reduced-space OMPL planner for this query: {why}"
-                                   + (f"; nor does OMPL's sampler draw the full space as Kautham's does: {box}"
-                                      if entry.name in NATIVE_CLASSES else ""))
+    if reduction is None and backend != "python":
+        box = uniform_box(problem, layout) if entry.name in NATIVE_CLASSES else why
+        if box is None:
+            entry = cpp_twin(entry)     # OMPL's own sampler is Kautham's here: its C++ planner, full space
+        elif backend == "native":
+            raise PlannerError(f"no reduced-space OMPL planner for this query: {why}"
+                               + (f"; nor does OMPL's sampler draw the full space as Kautham's does: {box}"
+                                  if entry.name in NATIVE_CLASSES else ""))
     table = row_table(problem, layout, reduction)
     if table is not None:
         checker.use_table(table)
@@ -252,15 +254,13 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
             ss.setup()
         except RuntimeError as e:  # an OMPL exception from the planner's setup
             raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: {e}; "
-                               f"supported alternatives: {', '.join(available())}") from None
+                               f"supported alternatives: {alternatives(entry.name)}") from None
         if reduction is not None:
             return _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common)
         counter.calls = 0
         ps = ss.solve(limit)
         solve_time = float(ss.getLastPlanComputationTime())
-        if solve_time > 1.2 * limit + 0.1:
-            notes.append(f"{entry.name} ran {solve_time:.2f} s for a {limit:g} s limit: OMPL's planners look at "
-                         "their time limit only between their steps (a batch, a sampling pass)")
+        notes.extend(_planner_notes(entry, solve_time, limit))
         checks = counter.calls
         status = _status_of(ps)
         eff = _effective_params(entry, p, planner_obj)
@@ -271,13 +271,10 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
             stats.update(out.stats if out else {})
         elif entry.ompl_class == "BITstar":
             num_states = 0  # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
-            notes.append("num_states unavailable for BIT* (its PlannerData leaks the space in this wheel)")
         else:
             pd = ob.PlannerData(osp.si)
             ss.getPlannerData(pd)
             num_states = int(pd.numVertices())
-        if entry.name == "omplKPIECE":
-            notes.append("ompl's KPIECE1, not Kautham's multi-step myKPIECE1: maxNumSteps has no effect")
         dim = layout.dim
         result = dict(status=status, solve_time=solve_time, num_states=num_states, collision_checks=checks,
                       notes=tuple(notes), stats=stats, **{**common, "params": eff})
@@ -297,6 +294,19 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         if isinstance(planner_obj, PyPlanner):
             planner_obj.ctx = None
         ss.clear()
+
+
+def _planner_notes(entry: PlannerEntry, solve_time: float, limit: float) -> list[str]:
+    """What a C++ planner's run leaves to say: an overrun of its limit, what it cannot report or do."""
+    notes = []
+    if solve_time > 1.2 * limit + 0.1:
+        notes.append(f"{entry.name} ran {solve_time:.2f} s for a {limit:g} s limit: OMPL's planners look at "
+                     "their time limit only between their steps (a batch, a sampling pass)")
+    if entry.ompl_class == "BITstar":
+        notes.append("num_states unavailable for BIT* (its PlannerData leaks the space in this wheel)")
+    if entry.name == "omplKPIECE":
+        notes.append("ompl's KPIECE1, not Kautham's multi-step myKPIECE1: maxNumSteps has no effect")
+    return notes
 
 
 def _finish(path, ss, p, layout, osp, counter, checker, stats, result, limit: float) -> MotionResult:
@@ -320,12 +330,18 @@ def _finish(path, ss, p, layout, osp, counter, checker, stats, result, limit: fl
 
 def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common) -> MotionResult:
     """Solve with OMPL's C++ planner on the reduced space; simplify on the full space's setup."""
-    out = run_native(entry.name, reduction, p, limit, problem, layout, checker, counter)
+    out = run_native(entry, reduction, p, limit, problem, layout, checker, counter)
     checks = counter.calls
     status = _STATUS.get(out.status_name, MotionStatus.UNKNOWN)
+    notes = notes + _planner_notes(entry, out.solve_time, limit)
+    if out.finer:
+        notes.append("edges checked finer than the planner's resolution on a part of the space shorter than "
+                     "its segment (OMPL's own edge check on the reduced space)")
     eff = dict(p)
     if "Range" in eff and not (eff["Range"] or 0) > 0:
         eff["Range"] = layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
+    if "Cell Size" in eff and out.cell_size is not None:
+        eff["Cell Size"] = out.cell_size
     stats = {"reduced_dimension": reduction.dim, "slice_table": out.table}
     result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
                   notes=tuple(notes), stats=stats, **{**common, "params": eff})

@@ -2,7 +2,8 @@
 
 Kautham projects on robot 0's "drawprojection" (its R3 position, or all its joints).  kauthpy
 keeps the idea but uses at most three coordinates whose bounds are wider than a locked slot
-(0.001), position axes before joints, so KPIECE's grid stays low-dimensional.
+(0.001), position axes before joints, so KPIECE's grid stays low-dimensional.  On a reduced space
+(native.py) they are its first three coordinates, which are the same axes in the same units.
 """
 
 from __future__ import annotations
@@ -34,18 +35,18 @@ def free_coordinates(layout: Layout, limit: int = 3) -> np.ndarray:
 
 
 class CoordinateProjection(ob.ProjectionEvaluator):
-    """Orthogonal projection on a few conf-row coordinates, cell size = range / 20 unless given."""
+    """Orthogonal projection on a few numbers of a state's serialized row, cell size = width / 20 unless given."""
 
-    def __init__(self, osp: OmplSpace, coords: np.ndarray, cell_size: float | None = None):
-        super().__init__(osp.space)
-        self.coords = coords
-        self._buf = np.zeros(osp.layout.dim)
+    def __init__(self, space: ob.StateSpace, row_length: int, coords: np.ndarray, widths,
+                 cell_size: float | None = None):
+        super().__init__(space)
+        self.coords = np.asarray(coords, dtype=np.intp)
+        self._buf = np.zeros(row_length)
         self._cap = _capsule(self._buf)
-        self._ser = osp.space.serialize
-        lay = osp.layout
-        self.default_cells = [float((lay.hi[i] - lay.lo[i]) / PROJECTION_DIMENSION_SPLITS) for i in coords]
+        self._ser = space.serialize
+        self.default_cells = [float(w) / PROJECTION_DIMENSION_SPLITS for w in widths]
         self.inferCellSizes()  # sizes the cell vector (ompl has no vector setter in the bindings)
-        cells = self.default_cells if cell_size is None or cell_size < 0 else [float(cell_size)] * len(coords)
+        cells = self.default_cells if cell_size is None or cell_size < 0 else [float(cell_size)] * len(self.coords)
         for k, c in enumerate(cells):
             self.setCellSizes(k, c)
 
@@ -55,3 +56,10 @@ class CoordinateProjection(ob.ProjectionEvaluator):
     def project(self, state, projection):
         self._ser(self._cap, state)
         projection[:] = self._buf[self.coords]
+
+
+def full_projection(osp: OmplSpace, cell_size: float | None = None) -> CoordinateProjection:
+    """The projection on the full SE3 x R^n space: its free_coordinates, cells of their bounds / 20."""
+    lay = osp.layout
+    coords = free_coordinates(lay)
+    return CoordinateProjection(osp.space, lay.dim, coords, lay.hi[coords] - lay.lo[coords], cell_size)

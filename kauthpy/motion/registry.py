@@ -5,11 +5,12 @@ Two backends:
   samplers, so they explore only the control-set image, as Kautham's planners do.
 * "ompl": the wheel's C++ planners.  Those that draw states through a ValidStateSampler
   (BKPIECE1) get Kautham's sampler; the others (KPIECE1, LBKPIECE1, BIT*, FMT*) can only use
-  OMPL's own uniform sampler of the SE3 x R^n box, because ompl 2.0.1's Python bindings lack
-  StateSpace.setStateSamplerAllocator.  kauthpy runs them only on problems whose control image
-  fills that box (planner.py checks it) and says why otherwise.
-When the control map is axis-separable affine, solve() runs omplRRT / omplRRTConnect as OMPL's C++
-classes on an exact reduced space instead of the Python ports (native.py; backend "ompl-reduced").
+  OMPL's own uniform sampler, because ompl 2.0.1's Python bindings lack
+  StateSpace.setStateSamplerAllocator.  kauthpy runs them on the exact reduced space of an
+  axis-separable control map, where that sampler is Kautham's (native.py), or on the full
+  SE3 x R^n box where the control image fills it (planner.py checks it), and says why otherwise.
+When the control map is axis-separable affine, solve() also runs omplRRT / omplRRTConnect as OMPL's
+C++ classes on that reduced space instead of the Python ports (backend "ompl-reduced").
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from kauthpy.errors import PlannerError
 from kauthpy.motion.lazyrrt import LazyRRT
 from kauthpy.motion.params import PLANNER_KEYS, param_specs
 from kauthpy.motion.prm import KauthamPRM
-from kauthpy.motion.projection import CoordinateProjection, free_coordinates
+from kauthpy.motion.projection import full_projection
 from kauthpy.motion.pyplanner import PlanningContext
 from kauthpy.motion.rrt import RRT, RRTConnect, RRTstar
 
@@ -76,27 +77,32 @@ def _prm(star: bool):
     return build
 
 
+def apply_parameters(name: str, cls_name: str, planner, p: dict) -> None:
+    """Give an OMPL C++ planner every parameter of p that has an OMPL setter (PlannerError on a refusal)."""
+    for spec in param_specs(name).values():
+        v = p.get(spec.key)
+        if v is None or not spec.setter or not hasattr(planner, spec.setter):
+            continue
+        if spec.key == "Range" and v <= 0:
+            continue  # 0: OMPL's automatic range
+        value = bool(v) if spec.kind == "bool" else int(v) if spec.kind == "int" else float(v)
+        try:
+            getattr(planner, spec.setter)(value)
+        except (RuntimeError, TypeError, ValueError, OverflowError) as exc:   # OMPL's refusal
+            err = PlannerError(f"{name}: parameter '{spec.key}' = {value!r} refused by OMPL's "
+                               f"{cls_name}.{spec.setter}: {(str(exc).splitlines() or [type(exc).__name__])[0][:200]}")
+            err.parameter = spec.key
+            raise err from None
+
+
 def _ompl(name: str, cls_name: str, *, projection: bool = False):
-    """Builder for a C++ planner: construct, apply every parameter that has an OMPL setter."""
+    """Builder for a C++ planner on the full space: construct, apply every parameter that has an OMPL setter."""
 
     def build(ctx, si, p):
         planner = getattr(og, cls_name)(si)
-        for spec in param_specs(name).values():
-            v = p.get(spec.key)
-            if v is None or not spec.setter or not hasattr(planner, spec.setter):
-                continue
-            if spec.key == "Range" and v <= 0:
-                continue  # 0: OMPL's automatic range
-            value = bool(v) if spec.kind == "bool" else int(v) if spec.kind == "int" else float(v)
-            try:
-                getattr(planner, spec.setter)(value)
-            except (RuntimeError, TypeError, ValueError, OverflowError) as exc:   # OMPL's refusal
-                err = PlannerError(f"{name}: parameter '{spec.key}' = {value!r} refused by OMPL's "
-                                   f"{cls_name}.{spec.setter}: {(str(exc).splitlines() or [type(exc).__name__])[0][:200]}")
-                err.parameter = spec.key
-                raise err from None
+        apply_parameters(name, cls_name, planner, p)
         if projection:
-            pe = CoordinateProjection(ctx.osp, free_coordinates(ctx.layout), p.get("Cell Size"))
+            pe = full_projection(ctx.osp, p.get("Cell Size"))
             planner.setProjectionEvaluator(pe)
             ctx.keep.append(pe)
         return planner
@@ -118,14 +124,14 @@ def _entries() -> dict[str, PlannerEntry]:
         PlannerEntry("omplPRMstar", "kauthpy", "PRMstar", _prm(True), False, True,
                      "PRM* (k* nearest, no filter), optimizes until the time limit"),
         PlannerEntry("omplKPIECE", "ompl", "KPIECE1", _ompl("omplKPIECE", "KPIECE1", projection=True), False, False,
-                     "OMPL KPIECE1 on a 1-3D coordinate projection (box sampling)"),
+                     "OMPL KPIECE1 on a 1-3D coordinate projection (OMPL's sampler)"),
         PlannerEntry("omplBKPIECE", "ompl", "BKPIECE1", _ompl("omplBKPIECE", "BKPIECE1", projection=True), False, True,
                      "OMPL BKPIECE1; samples through Kautham's valid-state sampler"),
         PlannerEntry("omplLBKPIECE", "ompl", "LBKPIECE1", _ompl("omplLBKPIECE", "LBKPIECE1", projection=True),
-                     False, False, "OMPL lazy BKPIECE1 (box sampling)"),
+                     False, False, "OMPL lazy BKPIECE1 (OMPL's sampler)"),
         PlannerEntry("omplBITstar", "ompl", "BITstar", _ompl("omplBITstar", "BITstar"), False, False,
-                     "OMPL BIT* (box sampling), optimizes until the time limit"),
-        PlannerEntry("omplFMT", "ompl", "FMT", _ompl("omplFMT", "FMT"), False, False, "OMPL FMT* (box sampling)"),
+                     "OMPL BIT* (OMPL's sampler), optimizes until the time limit"),
+        PlannerEntry("omplFMT", "ompl", "FMT", _ompl("omplFMT", "FMT"), False, False, "OMPL FMT* (OMPL's sampler)"),
     ]
     out = {}
     for e in table:
@@ -172,8 +178,9 @@ for _n in ("KPIECE2DPlanner", "KPIECECarPlanner", "KPIECEChainPlanner", "RRT2DPl
     UNSUPPORTED[_n] = "ODE physics planner (KAUTHAM_USE_ODE): not implemented by kauthpy"
 
 
-def _alternatives() -> str:
-    return ", ".join(available())
+def alternatives(but: str | None = None) -> str:
+    """The planners this installation can run, but one, as a comma-separated list."""
+    return ", ".join(n for n in available() if n != but)
 
 
 def get_planner(name: str) -> PlannerEntry:
@@ -181,14 +188,16 @@ def get_planner(name: str) -> PlannerEntry:
     entry = REGISTRY.get(name)
     if entry is not None:
         if entry.backend == "ompl" and not hasattr(og, entry.ompl_class):
-            raise PlannerError(f"planner {name!r} needs ompl.geometric.{entry.ompl_class}, which this ompl "
-                               f"build lacks; supported planners: {_alternatives()}")
-        return entry
-    if name in UNSUPPORTED:
-        raise PlannerError(f"planner {name!r} is not supported by kauthpy: {UNSUPPORTED[name]}; "
-                           f"supported planners: {_alternatives()}")
-    raise PlannerError(f"planner {name!r} is unknown (Kautham: 'Planner {name} is unknown or not loaded'); "
-                       f"supported planners: {_alternatives()}")
+            why = f"needs ompl.geometric.{entry.ompl_class}, which this ompl build lacks"
+        else:
+            return entry
+    elif name in UNSUPPORTED:
+        why = f"is not supported by kauthpy: {UNSUPPORTED[name]}"
+    else:
+        why = f"is unknown (Kautham: 'Planner {name} is unknown or not loaded')"
+    err = PlannerError(f"planner {name!r} {why}; supported planners: {alternatives()}")
+    err.planner_name = name             # a problem file's <Name> can be placed (planning.located)
+    raise err
 
 
 def available() -> dict[str, PlannerEntry]:

@@ -14,7 +14,8 @@ def add_arguments(p) -> None:
     p.add_argument("-o", "--output", help="task file to write (one <Transit> of <Conf> rows)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
     add_seed(p, "random seed, a non-negative integer (same seed, same path)")
-    p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect)")
+    p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect); it keeps the file's "
+                   "parameters it has too (a warning names those it lacks)")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help='planner parameter override, e.g. --param "Range=0.1" (repeatable)')
     p.add_argument("--time", type=number, default=None, metavar="SECONDS",
@@ -55,7 +56,7 @@ def run(args) -> int:
     for w in problem.warnings:
         print(f"warning: {w}", file=sys.stderr)
     outcome = plan(problem, planner=args.planner, params=parse_params(args.param),
-                   time_limit=args.time, seed=args.seed, resolution=args.resolution)
+                   time_limit=args.time, seed=args.seed, resolution=args.resolution, inherit=True)
     r = outcome.result
     if picture is not None:
         found = r.path is not None and len(r.path) > 0
