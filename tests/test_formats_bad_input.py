@@ -303,13 +303,13 @@ def _with_doctype(tmp_path: Path, doctype: str, old: str, new: str) -> Path:
 def test_attribute_defaults_of_an_internal_dtd_are_refused_not_applied(tmp_path, decl):
     """libxml2 would hand a declared default (scale 1000) to a <Robot> that writes none."""
     p = _with_doctype(tmp_path, f'<?xml version="1.0"?>\n<!DOCTYPE Problem [ {decl} ]>\n', "<Problem", "<Problem")
-    expect(lambda: load_problem(p), FormatError, p, line=1, words="<!ATTLIST>")
+    expect(lambda: load_problem(p), FormatError, p, line=2, words="<!ATTLIST>")     # the DOCTYPE's line
 
 
 def test_entity_bomb_is_refused(tmp_path):
     p = _with_doctype(tmp_path, BOMB, "<Name>omplRRTConnect</Name>", "<Name>&f;</Name>")
-    expect(lambda: load_problem(p), FormatError, p, line=1, words="entity")
-    expect(lambda: parse_problem(p), FormatError, p, line=1, words="entity")
+    expect(lambda: load_problem(p), FormatError, p, line=3, words="entity")        # the first <!ENTITY
+    expect(lambda: parse_problem(p), FormatError, p, line=3, words="entity")
 
 
 @pytest.mark.parametrize("decl", [
@@ -324,7 +324,7 @@ def test_external_entity_is_refused(tmp_path, decl):
     doctype = f'<?xml version="1.0"?>\n<!DOCTYPE Problem [{decl.format(secret=secret.as_uri())}]>\n'
     ref = "&ext;" if "% pe" not in decl else "omplRRTConnect"
     p = _with_doctype(tmp_path, doctype, "<Name>omplRRTConnect</Name>", f"<Name>{ref}</Name>")
-    e = expect(lambda: load_problem(p), FormatError, p, line=1, words="entity")
+    e = expect(lambda: load_problem(p), FormatError, p, line=2, words="entity")
     assert "TOP-SECRET" not in str(e)
 
 
@@ -596,3 +596,13 @@ def test_a_fixed_joints_zero_axis_is_not_read_as_urdfdom_reads_none(tmp_path):
                     '</visual></link><joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
                     '<origin xyz="2 0 0"/><axis xyz="0 0 0"/></joint></robot>')
     assert [link.joint_type for link in load_robot(path).links] == ["fixed", "fixed"]
+
+
+def test_a_bomb_libxml2_stops_itself_is_named_in_kauthpys_words(tmp_path):
+    """Eight levels of ten: libxml2's amplification guard fires while parsing; the message is kauthpy's."""
+    levels = ['<!ENTITY a "aaaaaaaaaa">'] + [f'<!ENTITY {b} "{("&" + a + ";") * 10}">'
+                                             for a, b in zip("abcdefg", "bcdefgh")]
+    doctype = f'<?xml version="1.0"?>\n<!DOCTYPE Problem [{"".join(levels)}]>\n'
+    p = _with_doctype(tmp_path, doctype, "<Name>omplRRTConnect</Name>", "<Name>&h;</Name>")
+    e = expect(lambda: load_problem(p), FormatError, p, line=2, words="entity declarations are not allowed")
+    assert "amplification" not in str(e)

@@ -25,6 +25,16 @@ def _parser() -> etree.XMLParser:
 _DECLARED = re.compile(rb"<\?xml[^>]*?encoding\s*=\s*[\"']([^\"']+)[\"']")
 
 
+_NO_ENTITIES = "XML entity declarations are not allowed (they are never expanded)"
+
+
+def _line_of(data: bytes, mark: bytes) -> int:
+    """The line of the first `mark` in the document (of its <!DOCTYPE when there is none; else 1)."""
+    at = data.find(mark)
+    at = data.find(b"<!DOCTYPE") if at < 0 else at
+    return data.count(b"\n", 0, at) + 1 if at >= 0 else 1
+
+
 def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     """Parse XML bytes safely (no DTD entities, no network) and return the root element."""
     data = _BAD_VERSION.sub(rb"\g<1>1.0\g<2>", data, count=1)
@@ -33,6 +43,8 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     except etree.XMLSyntaxError as exc:
         line = exc.lineno or None
         msg = exc.msg or str(exc)
+        if b"<!ENTITY" in data and "entit" in msg.lower():      # libxml2's guard against an entity bomb
+            raise FormatError(_NO_ENTITIES, file=file, line=_line_of(data, b"<!ENTITY")) from None
         declared = _DECLARED.match(data)
         if declared and data[:1] == b"<":       # 8-bit bytes under a declaration of UTF-16 or UTF-32
             enc = declared.group(1).decode("ascii", "replace")
@@ -44,13 +56,14 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     info = root.getroottree().docinfo
     dtd = info.internalDTD
     if dtd is not None and list(dtd.iterentities()):
-        raise FormatError("XML entity declarations are not allowed (they are never expanded)",
-                          file=file, line=1)
+        raise FormatError(_NO_ENTITIES, file=file, line=_line_of(data, b"<!ENTITY"))
     if dtd is not None and (b"<!ATTLIST" in data or any(True for e in dtd.iterelements() if any(e.iterattributes()))):
         raise FormatError("XML attribute declarations (<!ATTLIST>) are not allowed: their defaults would add "
-                          "attributes the file does not write (Kautham ignores them)", file=file, line=1)
+                          "attributes the file does not write (Kautham ignores them)", file=file,
+                          line=_line_of(data, b"<!ATTLIST"))
     if info.system_url or info.public_id:
-        raise FormatError("an external DTD is not allowed (its entities are never loaded or expanded)", file=file, line=1)
+        raise FormatError("an external DTD is not allowed (its entities are never loaded or expanded)", file=file,
+                          line=_line_of(data, b"<!DOCTYPE"))
     for ent in root.iter(etree.Entity):
         raise FormatError(f"entity reference {ent.text} is not allowed (entities are never expanded)",
                           file=file, line=ent.sourceline)
