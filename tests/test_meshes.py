@@ -506,3 +506,30 @@ def test_an_inventor_number_beyond_a_double_is_named_with_its_line(tmp_path, bod
     with pytest.raises(MeshError) as info:
         load_mesh(path)
     assert words in str(info.value)
+
+
+GOOD_DAE = DAE.format(positions=POSITIONS, indices=INDICES)
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ('semantic="VERTEX"', 'semantic="NORMAL"', "line 15: <triangles> has no <input semantic='VERTEX'>"),
+    ('<input semantic="POSITION" source="#p"/>', '<input semantic="POSITION" source="#nope"/>',
+     "line 14: <input semantic='POSITION' source='#nope'> names nothing in the file"),
+    (f"<p>{INDICES}</p>", "<p>0 1 2 0 1</p>", "<p> holds 5 indices; <triangles> with 1 input offset(s) needs a multiple"),
+    (f"<p>{INDICES}</p>", "<p>0 1 2 0 1 9 0 2 3 1 2 3</p>", "<p> names vertex 9; the positions give 4"),
+    (f"<p>{INDICES}</p>", "<p>0 1 2 0 1 x 0 2 3 1 2 3</p>", "<p> holds 'x', not an index"),
+    (POSITIONS, "0 0 0 1 0 0 0 1", "line 6: <float_array id='pa'> holds 8 numbers; its accessor reads 4 x 3"),
+    (POSITIONS, "0 0 0 1 0 0 0 one 0 0 0 1", "<float_array id='pa'> holds 'one', not a number"),
+    ('<instance_geometry url="#g"/>', '<instance_geometry url="other.dae#g"/>', "names another file"),
+    ('<instance_geometry url="#g"/>', '<instance_geometry url="#nothere"/>', "url='#nothere'> names nothing"),
+    ('<instance_geometry url="#g"/>', '<instance_node url="#n"/><instance_geometry url="#g"/>',
+     "<instance_node url='#n'> instances a node inside itself"),
+])
+def test_a_collada_file_laid_out_wrong_is_named_with_its_line(tmp_path, old, new, words):
+    """pycollada would say 'max() arg is an empty sequence', 'NoneType has no attribute id' or
+    'cannot reshape array', or trimesh 'no triangles'."""
+    assert old in GOOD_DAE
+    path = tmp_path / "m.dae"
+    path.write_text(GOOD_DAE.replace(old, new, 1))
+    message = refused(path).message
+    assert words in message and "pycollada" not in message

@@ -159,31 +159,114 @@ def _safe_xml(path: Path):
         raise MeshError(f"cannot read COLLADA file: {where}{exc.message}", file=str(path)) from None
 
 
+_PRIMITIVES = ("triangles", "polylist", "polygons")
+
+
+def _words(element) -> list[str]:
+    return (element.text or "").split()
+
+
 def _collada_numbers(root) -> str | None:
-    """A vertex position that is no finite number, or a primitive's index below 0, in a COLLADA
-    tree (the first, with its line), or None.  Normals and other sources are not looked at."""
-    positions = {(i.get("source") or "").lstrip("#") for i in root.iterfind(".//{*}vertices/{*}input")
-                 if (i.get("semantic") or "").upper() == "POSITION"}
-    for source in root.iterfind(".//{*}source"):
-        if source.get("id") not in positions:
-            continue
-        for array in source.iterfind("{*}float_array"):
-            words = (array.text or "").split()
+    """The first defect of a COLLADA tree that pycollada and trimesh would drop, wrap or report in
+    their own terms (with its line), or None: a vertex position that is no finite number or too few
+    of them, a primitive without VERTEX input, an input, geometry or node reference that names
+    nothing in the file, an index list of the wrong length, an index that is no integer or names
+    no vertex.  Normals and other sources are not looked at."""
+    ids = {e.get("id"): e for e in root.iter() if isinstance(e.tag, str) and e.get("id")}
+    counts: dict[str, int] = {}                 # <vertices> id -> the number of positions it gives
+    for vertices in root.iter("{*}vertices"):
+        for i in vertices.iterfind("{*}input"):
+            if (i.get("semantic") or "").upper() != "POSITION":
+                continue
+            source = ids.get((i.get("source") or "").lstrip("#"))
+            if source is None:
+                return f"line {i.sourceline}: <input semantic='POSITION' source={i.get('source')!r}> names nothing in the file"
+            array = source.find("{*}float_array")
+            if array is None:
+                continue
+            words = _words(array)
             try:
                 values = np.array(words, dtype=np.float64)
             except ValueError:
-                continue                     # a word: pycollada's own error names it
+                word = next(w for w in words if not _is_float(w))
+                return f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds {word!r}, not a number"
             bad = np.flatnonzero(~np.isfinite(values))
             if bad.size:
                 return (f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds the vertex coordinate "
                         f"{words[int(bad[0])]!r}, not a finite number")
-    for tag in ("p", "vcount"):
-        for element in root.iter(f"{{*}}{tag}"):
-            words = (element.text or "").split()
-            negative = next((w for w in words if w.startswith("-")), None)
-            if negative is not None:
-                return f"line {element.sourceline}: <{tag}> holds the index {negative}; indices count from 0"
+            accessor = source.find("{*}technique_common/{*}accessor")
+            stride = _int(accessor.get("stride"), 1) if accessor is not None else 3
+            count = _int(accessor.get("count"), len(values) // max(stride, 1)) if accessor is not None else len(values) // 3
+            if stride >= 1 and count * stride > len(values):
+                return (f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds {len(values)} numbers; its "
+                        f"accessor reads {count} x {stride}")
+            counts[vertices.get("id")] = count
+    for element in root.iter(*(f"{{*}}{t}" for t in _PRIMITIVES)):
+        tag = etree.QName(element).localname
+        inputs = element.findall("{*}input")
+        for i in inputs:
+            if (i.get("source") or "").lstrip("#") not in ids:
+                return f"line {i.sourceline}: <input semantic={i.get('semantic')!r} source={i.get('source')!r}> names nothing in the file"
+        vertex = next((i for i in inputs if (i.get("semantic") or "").upper() == "VERTEX"), None)
+        if vertex is None:
+            return f"line {element.sourceline}: <{tag}> has no <input semantic='VERTEX'> (no positions)"
+        stride = max(_int(i.get("offset"), 0) for i in inputs) + 1
+        at = _int(vertex.get("offset"), 0)
+        n = counts.get((vertex.get("source") or "").lstrip("#"))
+        lists = element.findall("{*}p")
+        vcount = element.find("{*}vcount")
+        for plist in lists:
+            words = _words(plist)
+            word = next((w for w in words if not w.lstrip("-").isdigit()), None)
+            if word is not None:
+                return f"line {plist.sourceline}: <p> holds {word!r}, not an index"
+            if any(w.startswith("-") for w in words):
+                return f"line {plist.sourceline}: <p> holds the index {next(w for w in words if w.startswith('-'))}; indices count from 0"
+            corners = len(words) / stride
+            if tag == "triangles" and corners % 3 or corners != int(corners):
+                need = f"3 x {stride}" if tag == "triangles" else f"{stride}"
+                return (f"line {plist.sourceline}: <p> holds {len(words)} indices; <{tag}> with {stride} input offset(s) "
+                        f"needs a multiple of {need}")
+            if n is not None and words:
+                idx = np.array(words[at::stride], dtype=np.int64)
+                if idx.size and int(idx.max()) >= n:
+                    return f"line {plist.sourceline}: <p> names vertex {int(idx.max())}; the positions give {n} (counted from 0)"
+        if vcount is not None:
+            words = _words(vcount)
+            if any(not w.isdigit() for w in words):
+                word = next(w for w in words if not w.isdigit())
+                return f"line {vcount.sourceline}: <vcount> holds {word!r}; polygon sizes are counts from 0 up"
+            held = sum(len(_words(plist)) for plist in lists)
+            if sum(int(w) for w in words) * stride != held:
+                return (f"line {vcount.sourceline}: <vcount> adds up to {sum(int(w) for w in words)} corners of {stride} "
+                        f"index(es) each, and <p> holds {held} indices")
+    for element in root.iter("{*}instance_geometry", "{*}instance_node"):
+        url = element.get("url") or ""
+        if not url.startswith("#"):
+            return (f"line {element.sourceline}: <{etree.QName(element).localname} url={url!r}> names another file; "
+                    "one COLLADA file is read, as Kautham reads it")
+        target = ids.get(url[1:])
+        if target is None:
+            return f"line {element.sourceline}: <{etree.QName(element).localname} url={url!r}> names nothing in the file"
+        if etree.QName(element).localname == "instance_node" and (target is element.getparent()
+                                                                  or target in element.iterancestors()):
+            return f"line {element.sourceline}: <instance_node url={url!r}> instances a node inside itself"
     return None
+
+
+def _is_float(word: str) -> bool:
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False
+
+
+def _int(text: str | None, default: int) -> int:
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        return default
 
 
 def _collada_problem(path: Path) -> str | None:
