@@ -12,8 +12,10 @@ from __future__ import annotations
 import errno
 import hashlib
 import os
+import re
 import stat
 import tempfile
+import time
 from pathlib import Path
 
 from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
@@ -97,6 +99,39 @@ def _fsync_dir(directory: Path) -> None:
         os.close(fd)
 
 
+ORPHAN_AGE = 60.0        # seconds: a temporary file of a dead process this old is left from a kill
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:                          # EPERM: another user's live process
+        return True
+    return True
+
+
+def remove_orphans(folder: Path, prefix: str, tail: str) -> None:
+    """Delete the temporary files `<prefix><pid><tail>` (tail a regular expression) in `folder` that a
+    killed process left: its pid is gone and the file is older than ORPHAN_AGE.  So a SIGKILL mid-write
+    leaves one only until the next write there."""
+    pattern = re.compile(re.escape(prefix) + r"(\d+)" + tail)
+    try:
+        found = [(n, int(m.group(1))) for n in os.listdir(folder) if (m := pattern.fullmatch(n))]
+    except OSError:
+        return
+    now = time.time()
+    for name, pid in found:
+        if pid == os.getpid() or _alive(pid):
+            continue
+        try:
+            if now - os.lstat(folder / name).st_mtime > ORPHAN_AGE:
+                os.unlink(folder / name)
+        except OSError:
+            pass
+
+
 def _publish(tmp: str, path: Path, force: bool) -> None:
     """Move the finished temp file to `path` (never replacing an existing file unless `force`)."""
     if force:
@@ -139,7 +174,8 @@ def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) ->
         existing_mode = path.stat().st_mode & 0o7777
     tmp = None
     try:
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.", suffix=".tmp")
+        remove_orphans(directory, f".{path.name}.", r"\.[A-Za-z0-9_]{8}\.tmp")    # mkstemp's 8 characters
+        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp")
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
@@ -171,4 +207,4 @@ def atomic_write_text(path: str | Path, text: str, *, force: bool = False,
     return atomic_write_bytes(path, data, force=force)
 
 
-__all__ = ["OverwriteError", "WriteError", "atomic_write_bytes", "atomic_write_text"]
+__all__ = ["OverwriteError", "WriteError", "atomic_write_bytes", "atomic_write_text", "remove_orphans"]

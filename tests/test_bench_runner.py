@@ -339,3 +339,39 @@ def test_console_output_is_kept_for_the_experiments_that_ask_and_holds_ompls_mes
     text = files[0].read_text()
     assert "kauthpy benchmark run: experiment 1, configuration 1, run 0" in text
     assert "RRTConnect" in text and "Created" in text, text
+
+
+@pytest.mark.parametrize("name", ["report.html", "plots", "result.log"])
+def test_a_folder_without_this_benchmarks_database_keeps_its_own_files(tmp_path, name):
+    """A report, plots or a log of the same name that no database of this benchmark accounts for is
+    someone else's: refused, nothing changed.  A finished benchmark's own are rebuilt on resume."""
+    plan = plan_benchmark(bench_file(tmp_path))
+    out = tmp_path / "o"
+    out.mkdir()
+    log = out / plan.experiments[0].log_name
+    stranger = log if name == "result.log" else out / name
+    stranger.write_text("precious")
+    with pytest.raises(StoreError, match=f"{re.escape(str(stranger))} exists, and .* holds no benchmark database"):
+        run_benchmark(plan, out, seed=1, runner=FakeRuns())
+    assert stranger.read_text() == "precious" and sorted(p.name for p in out.iterdir()) == [stranger.name]
+    stranger.unlink()
+    run_benchmark(plan, out, seed=1, runner=FakeRuns())
+    run_benchmark(plan, out, runner=FakeRuns())          # its own files: rewritten without a word
+    assert log.exists()
+
+
+def test_a_killed_runs_half_made_database_is_removed_when_a_new_one_is_made(tmp_path):
+    from kauthpy.fileio import ORPHAN_AGE
+
+    plan = plan_benchmark(bench_file(tmp_path))
+    out = tmp_path / "o"
+    out.mkdir()
+    first = run_benchmark(plan, tmp_path / "probe", seed=1, runner=FakeRuns())   # the database's name
+    name = first.database.name
+    old = time.time() - 2 * ORPHAN_AGE
+    orphans = [out / f".{name}.{2 ** 22 + 777}.partial{s}" for s in ("", "-journal")]
+    for p in orphans:
+        p.write_bytes(b"half")
+        os.utime(p, (old, old))
+    run_benchmark(plan, out, seed=1, runner=FakeRuns())
+    assert not any(p.exists() for p in orphans) and (out / name).exists()

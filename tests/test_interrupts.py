@@ -79,3 +79,12 @@ def test_ctrl_c_while_a_library_imports_stops_the_command_as_ctrl_c(module):
         assert out.returncode == 0, out.stderr
     else:
         assert (out.returncode, out.stderr.strip().splitlines()[-1:]) == (130, ["interrupted"]), out.stderr
+
+
+def test_ctrl_c_while_the_cli_itself_loads_is_one_line():
+    """The console script's entry (kauthpy.cli.run) imports the CLI inside its own try: a Ctrl-C as
+    kauthpy.cli.main imports argparse was a KeyboardInterrupt traceback."""
+    hook = HOOK.replace("from kauthpy.cli.main import run", "from kauthpy.cli import run")
+    out = subprocess.run([sys.executable, "-c", hook, "argparse", "--version"], capture_output=True, text=True,
+                         timeout=120)
+    assert (out.returncode, out.stderr) == (130, "interrupted\n"), out.stderr

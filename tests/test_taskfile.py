@@ -376,3 +376,24 @@ def test_damaged_task_files_only_raise_format_errors(tmp_path):
             read_taskfile(p)
         except FormatError as e:
             assert e.file == str(p) and e.line
+
+
+def test_a_killed_writers_temporary_file_is_removed_by_the_next_write(tmp_path):
+    """SIGKILL mid-write leaves `.NAME.<pid>.XXXXXXXX.tmp`: the next write there removes it once its
+    process is gone and it is older than a minute; a live process's, a fresh one and another file's stay."""
+    import os
+    import time
+
+    from kauthpy.fileio import ORPHAN_AGE
+
+    dead = 2 ** 22 + 12345                       # above the default pid_max: no such process
+    old = time.time() - 2 * ORPHAN_AGE
+    files = {"orphan": f".task.xml.{dead}.abcd1234.tmp", "fresh": f".task.xml.{dead}.abcd1235.tmp",
+             "live": f".task.xml.{os.getppid()}.abcd1236.tmp", "other": f".task.xml.5.xml.{dead}.abcd1237.tmp"}
+    for key, name in files.items():
+        (tmp_path / name).write_text("half")
+        if key != "fresh":
+            os.utime(tmp_path / name, (old, old))
+    atomic_write_text(tmp_path / "task.xml", "whole")
+    left = {p.name for p in tmp_path.iterdir()}
+    assert files["orphan"] not in left and {files[k] for k in ("fresh", "live", "other")} | {"task.xml"} == left

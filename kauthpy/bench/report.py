@@ -9,6 +9,7 @@ length per planner and parameter value, and the success-rate bars.
 from __future__ import annotations
 
 import base64
+import io
 import json
 import math
 import re
@@ -19,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from sqlite_utils.db import NotFoundError
 
-from ..fileio import atomic_write_text
+from ..fileio import atomic_write_bytes, atomic_write_text
 from .layout import PLOT_DIR, REPORT_NAME
 from .store import BenchmarkStore, StoreError, only_database, settings_lines
 
@@ -218,6 +219,13 @@ def _boxes(ax, data, planners) -> None:
     ax.grid(axis="y", alpha=0.3)
 
 
+def _save(fig, path: Path) -> None:
+    """A figure as a PNG, written whole or not at all (an interrupted report leaves the old plot)."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    atomic_write_bytes(path, buf.getvalue(), force=True)
+
+
 def plot_experiment(s: ExperimentSummary, folder: Path) -> list[Path]:
     """The three PNGs of one experiment: time and length box plots, success-rate bars."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -231,13 +239,13 @@ def plot_experiment(s: ExperimentSummary, folder: Path) -> list[Path]:
     ax.set_ylabel("solve time [s]")
     ax.set_title(f"{s.name}: planning time (all runs)", fontsize=10)
     paths.append(folder / f"{s.slug}_time.png")
-    fig.savefig(paths[-1])
+    _save(fig, paths[-1])
     fig, ax = _figure(len(ps))
     _boxes(ax, [p.lengths for p in ps], ps)
     ax.set_ylabel("simplified path length")
     ax.set_title(f"{s.name}: simplified path length (solved runs)", fontsize=10)
     paths.append(folder / f"{s.slug}_length.png")
-    fig.savefig(paths[-1])
+    _save(fig, paths[-1])
     fig, ax = _figure(len(ps))
     pct = [p.solved_pct if p.runs else 0.0 for p in ps]
     x = list(range(1, len(ps) + 1))
@@ -251,7 +259,7 @@ def plot_experiment(s: ExperimentSummary, folder: Path) -> list[Path]:
     ax.set_title(f"{s.name}: success rate", fontsize=10)
     ax.grid(axis="y", alpha=0.3)
     paths.append(folder / f"{s.slug}_solved.png")
-    fig.savefig(paths[-1])
+    _save(fig, paths[-1])
     return paths
 
 

@@ -28,7 +28,7 @@ from pathlib import Path
 from .. import __version__
 from ..errors import KauthpyError
 from ..interrupts import held
-from .layout import CONSOLE_DIR, LOCK_NAME
+from .layout import CONSOLE_DIR, LOCK_NAME, PLOT_DIR, REPORT_NAME
 from .plan import (SEED_RULE, BenchmarkPlan, Experiment, Job, PlannerConfig, derive_seed, jobs_of,  # noqa: F401
                    plan_benchmark, value_text)
 from .store import BenchmarkStore, ExperimentInit, StoreError, describe, find_database
@@ -323,6 +323,16 @@ def _refuse_overwriting_inputs(plan: BenchmarkPlan, out_dir: Path) -> None:
                                      "'filename' another name or use another -o folder (nothing was changed)")
 
 
+def _refuse_replacing_strangers(plan: BenchmarkPlan, out_dir: Path) -> None:
+    """A folder without this benchmark's database did not get its logs, report or plots from it:
+    files of those names there are someone else's, and are not replaced."""
+    ours = [out_dir / e.log_name for e in plan.experiments] + [out_dir / n for n in (REPORT_NAME, PLOT_DIR, CONSOLE_DIR)]
+    for path in ours:
+        if os.path.lexists(path):
+            raise StoreError(f"{path} exists, and {out_dir} holds no benchmark database that says this benchmark "
+                             "wrote it; move it away or use another -o folder (nothing was changed)")
+
+
 def _discard(store) -> None:
     """Close and delete a database this run created and stored nothing in."""
     store.close()
@@ -338,6 +348,8 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
         console_dir = str((out_dir / CONSOLE_DIR).resolve())
     existing = find_database(out_dir, plan.digest, wanted_settings(plan)) if out_dir.is_dir() else None  # refuse early
     _refuse_overwriting_inputs(plan, out_dir)
+    if existing is None:
+        _refuse_replacing_strangers(plan, out_dir)
     zygote = client = None
     if scheduler is None and existing is None:      # load before creating anything
         zygote = Zygote(runner, int(jobs), console_dir)

@@ -22,7 +22,7 @@ from pathlib import Path
 import sqlite_utils
 
 from ..errors import KauthpyError
-from ..fileio import MISSING, path_kind
+from ..fileio import MISSING, path_kind, remove_orphans
 from .layout import log_name, log_name_problem, nested
 from .log import RUN_COLUMNS, RUN_PROPERTIES, STATUS_ENUM, LogExperiment, LogPlanner, column
 
@@ -282,6 +282,7 @@ class BenchmarkStore:
             if os.path.lexists(stray) and not os.path.lexists(final):
                 raise StoreError(f"{stray} is left from a database that is gone; remove it (or use another -o "
                                  "folder) before a new benchmark database is made there (nothing was changed)")
+        remove_orphans(folder, f".{name}.", r"\.partial(-journal|-wal|-shm)?")   # a killed run's half-made database
         tmp = folder / f".{name}.{os.getpid()}.partial"
         try:
             with _writing(final):

@@ -123,12 +123,16 @@ def output_file(path: str | None, force: bool, inputs=()) -> Path | None:
             if not out_dir.is_dir():
                 raise KauthpyError(f"cannot write {out}: it is a symbolic link to {target}, whose directory "
                                    f"'{out_dir}' does not exist")
+        if out.exists() and not out.is_file():
+            raise KauthpyError(f"{out} is not a regular file (a device, a pipe or a socket); it is never replaced, "
+                               "with --force or without")
         if out.exists() and not force:
             raise KauthpyError(f"{out} exists; pass --force to overwrite it")
-        if out.exists() and not out.is_file():
-            raise KauthpyError(f"{out} is not a regular file (a device, a pipe or a socket); not replaced")
-        if not (out.parent if str(out.parent) else Path(".")).is_dir():
+        folder = out.parent if str(out.parent) else Path(".")
+        if not folder.is_dir():
             raise KauthpyError(f"cannot write {out}: directory '{out.parent}' does not exist")
+        if not os.access(folder, os.W_OK | os.X_OK):    # refused now, not after the planning
+            raise KauthpyError(f"cannot write {out}: directory '{folder}' is not writable")
     except OSError as exc:                      # e.g. a name longer than the file system allows
         raise KauthpyError(f"cannot write {out}: {exc.strerror or exc}") from None
     return out

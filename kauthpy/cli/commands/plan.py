@@ -13,7 +13,8 @@ def add_arguments(p) -> None:
     p.add_argument("problem", help="Kautham problem file (.xml)")
     p.add_argument("-o", "--output", help="task file to write (one <Transit> of <Conf> rows)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
-    add_seed(p, "random seed, a non-negative integer (same seed, same path)")
+    add_seed(p, "random seed, a non-negative integer (same seed, same path, with a planner that stops at its "
+             "first solution; RRT*, PRM*, BIT* and a PRM still searching after its first grow phase follow the clock)")
     p.add_argument("--planner", help="planner name as Kautham names it (e.g. omplRRTConnect); it keeps the file's "
                    "parameters it has too (a warning names those it lacks)")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",

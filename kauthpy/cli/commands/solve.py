@@ -25,7 +25,8 @@ def add_arguments(p) -> None:
     p.add_argument("tampconfig", help="tampconfig file (<Config>)")
     p.add_argument("-o", "--output", help="task file to write (without it: solve and report, write nothing)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
-    add_seed(p, "random seed, a non-negative integer (same seed, same task file)")
+    add_seed(p, "random seed, a non-negative integer (same seed, same task file, with motion planners that stop "
+             "at their first solution)")
     p.add_argument("--planner", default=None, metavar="NAME",
                    help="task planner: fast-downward, fast-downward-opt, kauthpy-gbfs, kauthpy-astar, "
                         "kauthpy-bfs, kairos (default: the first installed one that fits the PDDL)")
