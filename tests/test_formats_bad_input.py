@@ -606,3 +606,14 @@ def test_a_bomb_libxml2_stops_itself_is_named_in_kauthpys_words(tmp_path):
     p = _with_doctype(tmp_path, doctype, "<Name>omplRRTConnect</Name>", "<Name>&h;</Name>")
     e = expect(lambda: load_problem(p), FormatError, p, line=2, words="entity declarations are not allowed")
     assert "amplification" not in str(e)
+
+
+def test_a_joint_from_a_link_to_itself_says_so(tmp_path):
+    from kauthpy.model.robot import load_robot
+
+    path = tmp_path / "self.urdf"
+    path.write_text('<?xml version="1.0"?><robot name="r"><link name="a"><visual><geometry><box size="1 1 1"/>'
+                    '</geometry></visual></link><link name="b"><visual><geometry><box size="1 1 1"/></geometry>'
+                    '</visual></link><joint name="j" type="fixed"><parent link="b"/><child link="b"/></joint></robot>')
+    with pytest.raises(ModelError, match="joint 'j' connects link 'b' to itself"):
+        load_robot(path)

@@ -533,3 +533,25 @@ def test_a_collada_file_laid_out_wrong_is_named_with_its_line(tmp_path, old, new
     path.write_text(GOOD_DAE.replace(old, new, 1))
     message = refused(path).message
     assert words in message and "pycollada" not in message
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ('<node id="n">', '<node id="n"><matrix>1 0 0 0 0 1 0 0 0 0 1 0 5 5 5 1</matrix>', "<matrix> is projective"),
+    ('<node id="n">', '<node id="n"><matrix>1 0 0 0 0 1 0 0</matrix>', "<matrix> holds 8 numbers; a 4 x 4 matrix is 16"),
+    ('<node id="n">', '<node id="n"><matrix>1 0 0 nan 0 1 0 0 0 0 1 0 0 0 0 1</matrix>', "holds a number that is not finite"),
+])
+def test_a_collada_node_matrix_that_cannot_place_geometry_is_named(tmp_path, old, new, words):
+    path = tmp_path / "m.dae"
+    path.write_text(GOOD_DAE.replace(old, new, 1))
+    assert words in refused(path).message
+
+
+def test_an_inventor_projective_matrix_is_refused_and_a_singular_one_warns(tmp_path):
+    path = tmp_path / "proj.iv"
+    path.write_text(IV + "MatrixTransform { matrix 1 0 0 5  0 1 0 5  0 0 1 5  0 0 0 1 }\nCube { }\n")
+    with pytest.raises(MeshError, match=":2: MatrixTransform: a projective matrix"):
+        load_mesh(path)
+    flat = tmp_path / "flat.iv"
+    flat.write_text(IV + "MatrixTransform { matrix 0 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1 }\nCube { }\n")
+    with pytest.warns(UserWarning, match="MatrixTransform is singular"):
+        load_mesh(flat)

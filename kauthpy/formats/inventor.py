@@ -802,6 +802,11 @@ class _Walker:
     def _MatrixTransform(self, node, f, state):
         # Inventor matrices are row-major for row vectors: translation is the last row
         m = f.sf("matrix", np.eye(4).ravel()).reshape(4, 4).T
+        if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0], rtol=0.0, atol=1e-12):
+            raise f.error("a projective matrix (its last column is not 0 0 0 1) is not supported: only "
+                          "rotation, scale, shear and translation place shapes", node.fields["matrix"].line)
+        if abs(np.linalg.det(m[:3, :3])) < 1e-12:
+            _warn(f"{self.file}:{node.line}: MatrixTransform is singular: the shapes it places are flat")
         state.matrix = state.matrix @ m
 
     def _ResetTransform(self, node, f, state):

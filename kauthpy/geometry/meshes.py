@@ -240,6 +240,19 @@ def _collada_numbers(root) -> str | None:
             if sum(int(w) for w in words) * stride != held:
                 return (f"line {vcount.sourceline}: <vcount> adds up to {sum(int(w) for w in words)} corners of {stride} "
                         f"index(es) each, and <p> holds {held} indices")
+    for matrix in root.iter("{*}matrix"):
+        words = _words(matrix)
+        try:
+            values = np.array(words, dtype=np.float64)
+        except ValueError:
+            return f"line {matrix.sourceline}: <matrix> holds {next(w for w in words if not _is_float(w))!r}, not a number"
+        if values.size != 16:
+            return f"line {matrix.sourceline}: <matrix> holds {values.size} numbers; a 4 x 4 matrix is 16"
+        if not np.isfinite(values).all():
+            return f"line {matrix.sourceline}: <matrix> holds a number that is not finite"
+        if not np.allclose(values[12:], [0.0, 0.0, 0.0, 1.0], rtol=0.0, atol=1e-12):
+            return (f"line {matrix.sourceline}: <matrix> is projective (its last row is not 0 0 0 1): only rotation, "
+                    "scale, shear and translation place geometry")
     for element in root.iter("{*}instance_geometry", "{*}instance_node"):
         url = element.get("url") or ""
         if not url.startswith("#"):

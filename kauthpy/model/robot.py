@@ -173,6 +173,9 @@ def build_robot(spec: UrdfSpec, scale: float = 1.0) -> RobotModel:
             raise ModelError(f"link '{ls.name}' is not the child of any joint (only the first link "
                              "may be the base)", file=file, line=ls.line, element="link")
         parent = index[j.parent]
+        if j.parent == ls.name:
+            raise ModelError(f"joint '{j.name}' connects link '{ls.name}' to itself", file=file, line=j.line,
+                             element="joint")
         if parent >= i:
             raise ModelError(f"link '{ls.name}' is declared before its parent '{j.parent}' (Kautham "
                              "would leave it unlinked)", file=file, line=j.line, element="joint")
