@@ -85,6 +85,7 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
                           f"{', ...' if len(problem.obstacles) > 8 else ''})")
     report.summary.append(f"robot controls: {rc.size} ({Path(rc.file).name if rc.file else 'default'})")
     report.summary.append(f"planner: {problem.planner.name}")
+    _visual_meshes(problem, report)
     _planner(problem, report)
     with PybulletWorld(problem) as world:
         for what, c in (("init", problem.init), ("goal", problem.goal)):
@@ -106,6 +107,45 @@ def check_problem(path: str | Path, models: tuple = ()) -> CheckReport:
                     f"the query {what} is in collision: {describe_collision(world, conf)}",
                     file=str(problem.file), line=problem.spec.query.line, element="Query"))
     return report
+
+
+def _visual_meshes(problem, report: CheckReport) -> None:
+    """Warn about each visual-only mesh that does not parse: Kautham would refuse the problem, kauthpy
+    plans without it and draws the collision geometry.  A mesh that parsed once is remembered in the
+    cache by its content, so a warm check parses none."""
+    from . import __version__
+    from .fileio import cache_root, content_digest
+    from .geometry.meshes import load_mesh_parts
+
+    bodies = problem.robots + problem.obstacles
+    collision = {g.path for b in bodies for link in b.model.links for g in link.collision if g.path is not None}
+    folder = cache_root() / "visual-ok"
+    seen = set()
+    for body in bodies:
+        for link in body.model.links:
+            for g in link.visual:
+                if g.path is None or g.path in collision or g.path in seen:
+                    continue
+                seen.add(g.path)
+                try:
+                    mark = folder / f"{__version__}-{content_digest(g.path)}{g.path.suffix.lower()}"
+                except OSError:
+                    continue                    # unreadable: the model loader's own warning names it
+                if mark.is_file():
+                    continue
+                try:
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        load_mesh_parts(g.path)
+                except KauthpyError as exc:
+                    report.warnings.append(f"{body.model.file}: link '{link.name}': its visual mesh does not parse "
+                                           f"(Kautham would not load the problem; kauthpy plans without it): {exc}")
+                    continue
+                try:
+                    folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+                    mark.touch()
+                except OSError:
+                    pass
 
 
 _FIRST_TAG = re.compile(rb"\A(?:\s+|<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^[>]*(?:\[.*?\])?\s*>)*<([A-Za-z_][\w.:-]*)", re.S)

@@ -451,3 +451,29 @@ def test_another_planner_keeps_the_files_parameters_it_has(capsys):
     out, err = capsys.readouterr()
     assert "warning: omplPRM has no Range: the file's value for omplRRTConnect is not used" in err
     assert json.loads(out)["params"]["_Simplify Solution"] == 2.0
+
+
+def test_check_warns_about_a_visual_mesh_that_does_not_parse(tmp_path, capsys, monkeypatch):
+    """Kautham would refuse the problem; kauthpy plans with the collision geometry and says so.  A
+    visual mesh that parsed once is not parsed again (its verdict is in the cache)."""
+    from kauthpy.geometry import meshes
+
+    monkeypatch.setenv("KAUTHPY_CACHE", str(tmp_path / "cache"))
+    rooms = (EXAMPLE.parent / "models" / "obstacles" / "two_rooms.urdf").read_text()
+    (tmp_path / "look.stl").write_bytes(b"solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n")   # cut short
+    (tmp_path / "good.stl").write_bytes(b"solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
+                                        b"  vertex 0 1 0\n endloop\nendfacet\nendsolid t\n")
+    looks = '<visual><geometry><mesh filename="look.stl"/></geometry></visual>' \
+            '<visual><geometry><mesh filename="good.stl"/></geometry></visual>'
+    (tmp_path / "rooms.urdf").write_text(rooms.replace('<link name="base">', f'<link name="base">{looks}', 1))
+    text = EXAMPLE.read_text().replace('obstacle="models/obstacles/two_rooms.urdf"', f'obstacle="{tmp_path}/rooms.urdf"')
+    problem = _relocated(tmp_path, text)
+    assert main(["check", str(problem)]) == 0
+    out = capsys.readouterr().out
+    assert "link 'base': its visual mesh does not parse (Kautham would not load the problem" in out
+    assert "look.stl" in out and "good.stl" not in out
+    meshes.clear_cache()
+    parsed = []
+    monkeypatch.setattr(meshes, "_read_parts", lambda path, convention: parsed.append(path.name) or ())
+    main(["check", str(problem)])
+    assert parsed == ["look.stl"]                 # the good one's verdict came from the cache
