@@ -137,9 +137,10 @@ def _visual_meshes(problem, report: CheckReport) -> None:
                     with warnings.catch_warnings():
                         warnings.simplefilter("ignore")
                         load_mesh_parts(g.path)
-                except KauthpyError as exc:
+                except Exception as exc:  # a warning only: whatever a reader raises on a mesh only drawn
+                    why = exc if isinstance(exc, KauthpyError) else f"{g.path}: {type(exc).__name__}: {exc}"
                     report.warnings.append(f"{body.model.file}: link '{link.name}': its visual mesh does not parse "
-                                           f"(Kautham would not load the problem; kauthpy plans without it): {exc}")
+                                           f"(Kautham would not load the problem; kauthpy plans without it): {why}")
                     continue
                 try:
                     folder.mkdir(mode=0o700, parents=True, exist_ok=True)

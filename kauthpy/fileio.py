@@ -100,6 +100,7 @@ def _fsync_dir(directory: Path) -> None:
 
 
 ORPHAN_AGE = 60.0        # seconds: a temporary file of a dead process this old is left from a kill
+NAME_MAX = 255           # bytes in one path component (Linux)
 
 
 def _alive(pid: int) -> bool:
@@ -175,7 +176,10 @@ def atomic_write_bytes(path: str | Path, data: bytes, *, force: bool = False) ->
     tmp = None
     try:
         remove_orphans(directory, f".{path.name}.", r"\.[A-Za-z0-9_]{8}\.tmp")    # mkstemp's 8 characters
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp")
+        prefix = f".{path.name}.{os.getpid()}."
+        if len(os.fsencode(prefix)) + 12 > NAME_MAX:     # a name near the limit: no room for the pid
+            prefix = f".{path.name}."
+        fd, tmp = tempfile.mkstemp(dir=directory, prefix=prefix, suffix=".tmp")
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()

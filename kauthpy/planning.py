@@ -118,12 +118,12 @@ def planner_params(problem: Problem) -> dict[str, str]:
 
 def inherited_params(problem: Problem, planner: str) -> tuple[dict[str, str], list[str]]:
     """The file's planner parameters that another planner has too, and the keys it lacks."""
-    from .motion.params import _canonical, param_specs
+    from .motion.params import canonical_key, param_specs
 
     specs = param_specs(planner)
     own = planner_params(problem)
-    return ({k: v for k, v in own.items() if _canonical(k, specs)},
-            [k for k in own if not _canonical(k, specs)])
+    return ({k: v for k, v in own.items() if canonical_key(k, specs)},
+            [k for k in own if not canonical_key(k, specs)])
 
 
 def located(exc: PlannerError, problem: Problem, planner: str, overrides, inherit: bool = False) -> PlannerError:

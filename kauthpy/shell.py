@@ -201,12 +201,12 @@ class Kautham:
         if self.planner is None:
             raise KauthpyError("set_planner_parameter: no planner yet; open a problem or call set_planner() first")
 
-        from .motion.params import _canonical, param_specs
+        from .motion.params import canonical_key, param_specs
 
         specs = param_specs(self.planner)
-        canon = _canonical(key, specs) or key    # an unknown key is refused by resolve_params below
+        canon = canonical_key(key, specs) or key    # an unknown key is refused by resolve_params below
         # one value per parameter: "Range", "_Range" and " Range" are the same key; the last set wins
-        trial = {k: v for k, v in self.params.items() if (_canonical(k, specs) or k) != canon}
+        trial = {k: v for k, v in self.params.items() if (canonical_key(k, specs) or k) != canon}
         trial[key] = str(value)
         resolve_params(self.planner, trial, strict=True)
         self.params = trial

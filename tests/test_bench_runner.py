@@ -375,3 +375,19 @@ def test_a_killed_runs_half_made_database_is_removed_when_a_new_one_is_made(tmp_
         os.utime(p, (old, old))
     run_benchmark(plan, out, seed=1, runner=FakeRuns())
     assert not any(p.exists() for p in orphans) and (out / name).exists()
+
+
+class _Refusing(FakeRuns):
+    def run(self, ctx, job):
+        print("console text of a run that is refused")
+        raise KauthpyError("the planner refuses this problem")
+
+
+def test_a_benchmark_whose_first_run_fails_leaves_nothing_and_runs_again_there(tmp_path):
+    """Its console folder went with its empty database: a rerun is not refused as someone else's folder."""
+    plan = plan_benchmark(bench_file(tmp_path))
+    out = tmp_path / "o"
+    with pytest.raises(KauthpyError, match="refuses"):
+        run_benchmark(plan, out, seed=1, runner=_Refusing(), save_console=True)
+    assert not out.exists()
+    assert run_benchmark(plan, out, seed=1, runner=FakeRuns(), save_console=True).ran == 9

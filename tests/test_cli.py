@@ -447,10 +447,10 @@ def test_another_planner_keeps_the_files_parameters_it_has(capsys):
     assert main(["plan", str(EXAMPLE), "--seed", "3", "--planner", "omplRRT", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["params"]["_Max Planning Time"] == 5.0 and d["params"]["Range"] == 0.1
-    main(["plan", str(EXAMPLE), "--seed", "3", "--planner", "omplPRM", "--time", "0.5", "--json"])
+    main(["plan", str(EXAMPLE), "--seed", "3", "--planner", "omplPRM", "--json"])
     out, err = capsys.readouterr()
     assert "warning: omplPRM has no Range: the file's value for omplRRTConnect is not used" in err
-    assert json.loads(out)["params"]["_Simplify Solution"] == 2.0
+    assert json.loads(out)["params"]["_Max Planning Time"] == 5.0          # the file's; omplPRM's default is 10
 
 
 def test_check_warns_about_a_visual_mesh_that_does_not_parse(tmp_path, capsys, monkeypatch):

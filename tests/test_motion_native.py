@@ -231,8 +231,9 @@ def test_box_sampling_planners_run_on_the_reduced_space_and_stay_on_the_control_
     assert r.collision_checks > 0
     if planner != "omplBITstar":        # BIT* improves until the clock stops: not repeatable
         assert np.array_equal(runs[1].raw_path, r.raw_path) and runs[1].collision_checks == r.collision_checks
-    if planner in ("omplKPIECE", "omplLBKPIECE"):
-        assert r.params["Cell Size"] > 0    # the reduced projection's default cells, reported
+    if planner in ("omplKPIECE", "omplLBKPIECE"):     # the reduced projection's default cells, reported
+        rsp = ReducedSpace(red)
+        assert r.params["Cell Size"] == pytest.approx((rsp.high - rsp.low)[0] / 20)
 
 
 def test_box_sampling_planners_are_still_refused_where_the_map_does_not_reduce(loaded):
@@ -248,7 +249,16 @@ def test_box_sampling_planners_are_still_refused_where_the_map_does_not_reduce(l
 def test_bit_star_on_a_compound_reduced_space_is_a_clear_refusal(loaded):
     """BIT*'s informed sampler takes one RealVector (or SE3) space; two robots make a compound one."""
     _, _, mp = loaded("chess/OMPL_RRTconnect_chess_ur3_gripper_2_simple.xml")
-    with pytest.raises(PlannerError, match="omplBITstar .*cannot plan in this space: PathLengthDirectInfSampler.*"
+    with pytest.raises(PlannerError, match="omplBITstar .*refuses to plan: its informed sampler takes a single "
+                                           "RealVector or SE3 space.*PathLengthDirectInfSampler.*"
                                            "alternatives: omplRRTConnect") as e:
         solve(mp, "omplBITstar", {}, seed=1, time_limit=0.2)
     assert "omplBITstar," not in str(e.value).split("alternatives:")[1]
+
+
+def test_a_cell_size_of_0_keeps_the_projections_own(loaded):
+    """OMPL's grid would divide by a 0 cell: <= 0 means the projection's default, as < 0 did."""
+    _, _, mp = loaded(SPASSAGE)
+    rsp = ReducedSpace(reduce_problem(mp, Layout(mp.robots)))
+    r = solve(mp, "omplKPIECE", {"Cell Size": 0}, seed=4, time_limit=5.0)
+    assert r.solved and r.params["Cell Size"] == pytest.approx((rsp.high - rsp.low)[0] / 20)

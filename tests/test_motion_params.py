@@ -159,3 +159,16 @@ def test_every_planner_has_a_table():
         assert "_Max Planning Time" in specs and len(specs) == 6 + len(keys)
     with pytest.raises(PlannerError):
         param_specs("omplNothing")
+
+
+@pytest.mark.parametrize("planner, key, value", [
+    ("omplFMT", "Radius Multiplier", "0.3"),               # OMPL 2.0.1's FMT segfaults (UR5)
+    ("omplKPIECE", "failedExpansionScoreFactor", "1e-20"),  # OMPL refuses below machine epsilon at setup
+    ("omplLBKPIECE", "MinValidPathFraction", "0"),
+])
+def test_values_ompl_would_crash_on_or_refuse_late_are_refused_up_front(planner, key, value):
+    from kauthpy.motion.params import resolve_params
+
+    with pytest.raises(PlannerError, match=f"parameter '{key}' = '{value}' is not valid"):
+        resolve_params(planner, {key: value}, strict=True)
+    resolve_params(planner, {key: "1"}, strict=True)

@@ -16,6 +16,7 @@ import contextlib
 import dataclasses
 import fcntl
 import os
+import shutil
 import platform
 import socket
 import subprocess
@@ -328,9 +329,16 @@ def _refuse_replacing_strangers(plan: BenchmarkPlan, out_dir: Path) -> None:
     files of those names there are someone else's, and are not replaced."""
     ours = [out_dir / e.log_name for e in plan.experiments] + [out_dir / n for n in (REPORT_NAME, PLOT_DIR, CONSOLE_DIR)]
     for path in ours:
-        if os.path.lexists(path):
+        if os.path.lexists(path) and not _empty_folder(path):      # an empty folder holds nothing to lose
             raise StoreError(f"{path} exists, and {out_dir} holds no benchmark database that says this benchmark "
                              "wrote it; move it away or use another -o folder (nothing was changed)")
+
+
+def _empty_folder(path: Path) -> bool:
+    try:
+        return path.is_dir() and not path.is_symlink() and not any(path.iterdir())
+    except OSError:
+        return False
 
 
 def _discard(store) -> None:
@@ -368,6 +376,7 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
         if client is not None:
             client.close()
         raise
+    made_console = bool(console_dir) and not os.path.lexists(console_dir)
     if console_dir:
         Path(console_dir).mkdir(parents=True, exist_ok=True)
     names = {(j.experiment, j.config): plan.experiments[j.experiment].configs[j.config].name
@@ -430,6 +439,8 @@ def _run(plan, out_dir, seed, jobs, scheduler, runner, on_event, save_console, o
                 zygote = None
             _discard(store)
             store = None
+            if made_console:                        # and no console folder of runs it did not keep
+                shutil.rmtree(console_dir, ignore_errors=True)
         raise
     except KeyboardInterrupt:
         outcome.interrupted = True

@@ -805,7 +805,8 @@ class _Walker:
         if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0], rtol=0.0, atol=1e-12):
             raise f.error("a projective matrix (its last column is not 0 0 0 1) is not supported: only "
                           "rotation, scale, shear and translation place shapes", node.fields["matrix"].line)
-        if abs(np.linalg.det(m[:3, :3])) < 1e-12:
+        sv = np.linalg.svd(m[:3, :3], compute_uv=False)
+        if sv[-1] <= 1e-12 * sv[0]:                  # rank below 3 (relative: a small scale is no flattening)
             _warn(f"{self.file}:{node.line}: MatrixTransform is singular: the shapes it places are flat")
         state.matrix = state.matrix @ m
 

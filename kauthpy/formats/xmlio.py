@@ -28,11 +28,20 @@ _DECLARED = re.compile(rb"<\?xml[^>]*?encoding\s*=\s*[\"']([^\"']+)[\"']")
 _NO_ENTITIES = "XML entity declarations are not allowed (they are never expanded)"
 
 
+_COMMENT = re.compile(rb"<!--.*?-->", re.S)
+
+
+def _uncommented(data: bytes) -> bytes:
+    """The document with its comments blanked (newlines kept, so lines still count)."""
+    return _COMMENT.sub(lambda m: re.sub(rb"[^\n]", b" ", m.group()), data) if b"<!--" in data else data
+
+
 def _line_of(data: bytes, mark: bytes) -> int:
-    """The line of the first `mark` in the document (of its <!DOCTYPE when there is none; else 1)."""
-    at = data.find(mark)
-    at = data.find(b"<!DOCTYPE") if at < 0 else at
-    return data.count(b"\n", 0, at) + 1 if at >= 0 else 1
+    """The line of the first `mark` outside comments (of the <!DOCTYPE when there is none; else 1)."""
+    text = _uncommented(data)
+    at = text.find(mark)
+    at = text.find(b"<!DOCTYPE") if at < 0 else at
+    return text.count(b"\n", 0, at) + 1 if at >= 0 else 1
 
 
 def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
@@ -43,7 +52,7 @@ def parse_xml_bytes(data: bytes, file: str) -> etree._Element:
     except etree.XMLSyntaxError as exc:
         line = exc.lineno or None
         msg = exc.msg or str(exc)
-        if b"<!ENTITY" in data and "entit" in msg.lower():      # libxml2's guard against an entity bomb
+        if "entit" in msg.lower() and b"<!ENTITY" in _uncommented(data):   # libxml2's guard against a bomb
             raise FormatError(_NO_ENTITIES, file=file, line=_line_of(data, b"<!ENTITY")) from None
         declared = _DECLARED.match(data)
         if declared and data[:1] == b"<":       # 8-bit bytes under a declaration of UTF-16 or UTF-32

@@ -131,7 +131,7 @@ def collada_parts(path, convention: str | None = None) -> list[Part]:
     """
     path = Path(path)
     root = _safe_xml(path)                  # entities and DTDs are refused before pycollada parses it
-    why = _collada_numbers(root)
+    why = _collada_defects(root)
     if why:                                 # pycollada and trimesh would drop or wrap these silently
         raise MeshError(f"cannot read COLLADA file: {why}", file=str(path))
     frame = collada_frame(path, convention)
@@ -160,20 +160,31 @@ def _safe_xml(path: Path):
 
 
 _PRIMITIVES = ("triangles", "polylist", "polygons")
+_INDEX = re.compile(r"-?[0-9]+")            # ASCII digits only: str.isdigit() also takes '²'
 
 
 def _words(element) -> list[str]:
     return (element.text or "").split()
 
 
-def _collada_numbers(root) -> str | None:
+def _first(words: list[str], bad) -> str:
+    return next(w for w in words if bad(w))
+
+
+def _collada_defects(root) -> str | None:
     """The first defect of a COLLADA tree that pycollada and trimesh would drop, wrap or report in
-    their own terms (with its line), or None: a vertex position that is no finite number or too few
-    of them, a primitive without VERTEX input, an input, geometry or node reference that names
-    nothing in the file, an index list of the wrong length, an index that is no integer or names
-    no vertex.  Normals and other sources are not looked at."""
+    their own terms (with its line), or None: see _positions, _primitives and _placements."""
     ids = {e.get("id"): e for e in root.iter() if isinstance(e.tag, str) and e.get("id")}
-    counts: dict[str, int] = {}                 # <vertices> id -> the number of positions it gives
+    try:
+        counts: dict[str, int] = {}
+        return _positions(root, ids, counts) or _primitives(root, ids, counts) or _placements(root, ids)
+    except (ValueError, OverflowError, ZeroDivisionError) as exc:      # a number no check foresaw
+        return f"a number pycollada cannot read ({type(exc).__name__}: {exc})"
+
+
+def _positions(root, ids: dict, counts: dict) -> str | None:
+    """A POSITION source that names nothing, holds a word or a number that is not finite, or fewer
+    numbers than its accessor reads; fills counts (<vertices> id -> positions)."""
     for vertices in root.iter("{*}vertices"):
         for i in vertices.iterfind("{*}input"):
             if (i.get("semantic") or "").upper() != "POSITION":
@@ -188,7 +199,7 @@ def _collada_numbers(root) -> str | None:
             try:
                 values = np.array(words, dtype=np.float64)
             except ValueError:
-                word = next(w for w in words if not _is_float(w))
+                word = _first(words, lambda w: not _is_float(w))
                 return f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds {word!r}, not a number"
             bad = np.flatnonzero(~np.isfinite(values))
             if bad.size:
@@ -201,12 +212,21 @@ def _collada_numbers(root) -> str | None:
                 return (f"line {array.sourceline}: <float_array id={array.get('id')!r}> holds {len(values)} numbers; its "
                         f"accessor reads {count} x {stride}")
             counts[vertices.get("id")] = count
+    return None
+
+
+def _primitives(root, ids: dict, counts: dict) -> str | None:
+    """A <triangles>, <polylist> or <polygons> without VERTEX input, with an input that names nothing
+    or a negative offset, or whose <p> or <vcount> holds a word, a negative index, the wrong number of
+    indices or a vertex its positions do not give."""
     for element in root.iter(*(f"{{*}}{t}" for t in _PRIMITIVES)):
         tag = etree.QName(element).localname
         inputs = element.findall("{*}input")
         for i in inputs:
             if (i.get("source") or "").lstrip("#") not in ids:
                 return f"line {i.sourceline}: <input semantic={i.get('semantic')!r} source={i.get('source')!r}> names nothing in the file"
+            if _int(i.get("offset"), 0) < 0:
+                return f"line {i.sourceline}: <input offset={i.get('offset')!r}>: offsets count from 0"
         vertex = next((i for i in inputs if (i.get("semantic") or "").upper() == "VERTEX"), None)
         if vertex is None:
             return f"line {element.sourceline}: <{tag}> has no <input semantic='VERTEX'> (no positions)"
@@ -214,38 +234,42 @@ def _collada_numbers(root) -> str | None:
         at = _int(vertex.get("offset"), 0)
         n = counts.get((vertex.get("source") or "").lstrip("#"))
         lists = element.findall("{*}p")
-        vcount = element.find("{*}vcount")
         for plist in lists:
             words = _words(plist)
-            word = next((w for w in words if not w.lstrip("-").isdigit()), None)
-            if word is not None:
-                return f"line {plist.sourceline}: <p> holds {word!r}, not an index"
+            if any(not _INDEX.fullmatch(w) for w in words):
+                return f"line {plist.sourceline}: <p> holds {_first(words, lambda w: not _INDEX.fullmatch(w))!r}, not an index"
             if any(w.startswith("-") for w in words):
-                return f"line {plist.sourceline}: <p> holds the index {next(w for w in words if w.startswith('-'))}; indices count from 0"
-            corners = len(words) / stride
-            if tag == "triangles" and corners % 3 or corners != int(corners):
+                return f"line {plist.sourceline}: <p> holds the index {_first(words, lambda w: w.startswith('-'))}; indices count from 0"
+            per = 3 * stride if tag == "triangles" else stride
+            if len(words) % per:
                 need = f"3 x {stride}" if tag == "triangles" else f"{stride}"
                 return (f"line {plist.sourceline}: <p> holds {len(words)} indices; <{tag}> with {stride} input offset(s) "
                         f"needs a multiple of {need}")
-            if n is not None and words:
-                idx = np.array(words[at::stride], dtype=np.int64)
-                if idx.size and int(idx.max()) >= n:
-                    return f"line {plist.sourceline}: <p> names vertex {int(idx.max())}; the positions give {n} (counted from 0)"
+            top = max((int(w) for w in words[at::stride]), default=-1)      # Python ints: no overflow
+            if n is not None and top >= n:
+                return f"line {plist.sourceline}: <p> names vertex {top}; the positions give {n} (counted from 0)"
+        vcount = element.find("{*}vcount")
         if vcount is not None:
             words = _words(vcount)
-            if any(not w.isdigit() for w in words):
-                word = next(w for w in words if not w.isdigit())
+            if any(not _INDEX.fullmatch(w) or w.startswith("-") for w in words):
+                word = _first(words, lambda w: not _INDEX.fullmatch(w) or w.startswith("-"))
                 return f"line {vcount.sourceline}: <vcount> holds {word!r}; polygon sizes are counts from 0 up"
-            held = sum(len(_words(plist)) for plist in lists)
-            if sum(int(w) for w in words) * stride != held:
-                return (f"line {vcount.sourceline}: <vcount> adds up to {sum(int(w) for w in words)} corners of {stride} "
+            corners, held = sum(int(w) for w in words), sum(len(_words(plist)) for plist in lists)
+            if corners * stride != held:
+                return (f"line {vcount.sourceline}: <vcount> adds up to {corners} corners of {stride} "
                         f"index(es) each, and <p> holds {held} indices")
+    return None
+
+
+def _placements(root, ids: dict) -> str | None:
+    """A node <matrix> that is not 16 finite numbers of an affine map, or an <instance_geometry> or
+    <instance_node> that names another file, nothing, or a node it is inside of."""
     for matrix in root.iter("{*}matrix"):
         words = _words(matrix)
         try:
             values = np.array(words, dtype=np.float64)
         except ValueError:
-            return f"line {matrix.sourceline}: <matrix> holds {next(w for w in words if not _is_float(w))!r}, not a number"
+            return f"line {matrix.sourceline}: <matrix> holds {_first(words, lambda w: not _is_float(w))!r}, not a number"
         if values.size != 16:
             return f"line {matrix.sourceline}: <matrix> holds {values.size} numbers; a 4 x 4 matrix is 16"
         if not np.isfinite(values).all():
@@ -254,15 +278,14 @@ def _collada_numbers(root) -> str | None:
             return (f"line {matrix.sourceline}: <matrix> is projective (its last row is not 0 0 0 1): only rotation, "
                     "scale, shear and translation place geometry")
     for element in root.iter("{*}instance_geometry", "{*}instance_node"):
+        kind = etree.QName(element).localname
         url = element.get("url") or ""
         if not url.startswith("#"):
-            return (f"line {element.sourceline}: <{etree.QName(element).localname} url={url!r}> names another file; "
-                    "one COLLADA file is read, as Kautham reads it")
+            return f"line {element.sourceline}: <{kind} url={url!r}> names another file; one COLLADA file is read, as Kautham reads it"
         target = ids.get(url[1:])
         if target is None:
-            return f"line {element.sourceline}: <{etree.QName(element).localname} url={url!r}> names nothing in the file"
-        if etree.QName(element).localname == "instance_node" and (target is element.getparent()
-                                                                  or target in element.iterancestors()):
+            return f"line {element.sourceline}: <{kind} url={url!r}> names nothing in the file"
+        if kind == "instance_node" and (target is element.getparent() or target in element.iterancestors()):
             return f"line {element.sourceline}: <instance_node url={url!r}> instances a node inside itself"
     return None
 

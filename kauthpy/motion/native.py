@@ -39,7 +39,7 @@ from kauthpy.errors import PlannerError
 from kauthpy.model.controls import ControlSet, base_pose
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import CoordinateProjection
-from kauthpy.motion.registry import PlannerEntry, alternatives, apply_parameters
+from kauthpy.motion.registry import PlannerEntry, apply_parameters, ompl_refusal, state_count
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.space import DBL_EPS, CheckCounter, Layout, MotionChecker, _capsule
 
@@ -562,19 +562,21 @@ def _build(entry: PlannerEntry, si, rsp: ReducedSpace, p: dict, layout: Layout, 
     """The C++ planner of entry on the reduced space, with the file's parameters."""
     cls = NATIVE_CLASSES.get(entry.name, entry.ompl_class)
     planner = getattr(og, cls)(si)
+    rng = float(p.get("Range") or 0.0)
+    # OMPL's automatic Range (Range 0 or absent) from the full space's extent, not the reduced one's
+    auto = layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
     if entry.name in NATIVE_CLASSES:
+        planner.setRange(rng if rng > 0 else auto)
         if cls == "RRT":
             planner.setGoalBias(float(p["Goal Bias"]))
-    else:
-        apply_parameters(entry.name, cls, planner, p)
-        if "Cell Size" in p:
-            pe = ReducedProjection(rsp, p.get("Cell Size"))
-            planner.setProjectionEvaluator(pe)
-            keep.append(pe)
-    if hasattr(planner, "setRange"):
-        rng = float(p.get("Range") or 0.0)
-        # 0: OMPL's automatic Range, from the full space's extent
-        planner.setRange(rng if rng > 0 else layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION)
+        return planner
+    apply_parameters(entry.name, cls, planner, p)     # a Range above 0 among them
+    if hasattr(planner, "setRange") and not rng > 0:
+        planner.setRange(auto)
+    if "Cell Size" in p:
+        pe = ReducedProjection(rsp, p.get("Cell Size"))
+        planner.setProjectionEvaluator(pe)
+        keep.append(pe)
     return planner
 
 
@@ -606,15 +608,10 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
             ss.setup()
             counter.calls = 0
             ps = ss.solve(limit)
-        except RuntimeError as e:  # an OMPL exception: the planner cannot use this space
-            raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: "
-                               f"{str(e).strip()}; supported alternatives: {alternatives(entry.name)}") from None
+        except RuntimeError as e:  # an OMPL exception: the planner refuses a setting or this space
+            raise ompl_refusal(entry, e) from None
         solve_time = float(ss.getLastPlanComputationTime())
-        n = 0
-        if entry.ompl_class != "BITstar":  # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
-            pd = ob.PlannerData(si)
-            ss.getPlannerData(pd)
-            n = int(pd.numVertices())
+        n = state_count(entry, ss, si)
         name = ps.getStatus().name
         path, exact, diff = None, False, math.nan
         if ss.haveSolutionPath():

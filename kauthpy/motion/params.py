@@ -110,7 +110,7 @@ GOAL_BIAS = _p("Goal Bias", 0.05, 0.0, 1.0, setter="setGoalBias", doc="probabili
 SAMPLER = _p("Sampler 0(r) 1(h) 2(sdk) 3(g)", 0.0, 0.0, INF, "int", setter="sampler",
              doc="0 random, 1 Halton, 2 SDK, 3 Gaussian, >= 4 random")
 CELL_SIZE = _p("Cell Size", None, -INF, INF, setter="cell_size",
-               doc="projection cell size of every dimension; < 0 keeps the projection's own")
+               doc="projection cell size of every dimension; <= 0 keeps the projection's own")
 
 PRM_KEYS = (
     _p("MinGrowTime", 0.4, 0.0, INF, setter="min_grow_time", doc="seconds per grow phase; below 0.2 raised to 0.2"),
@@ -133,7 +133,8 @@ KPIECE_KEYS = (
     RANGE, GOAL_BIAS,
     _p("maxNumSteps", 4.0, 1.0, INF, "int", setter="max_num_steps",
        doc="Kautham's multi-step expansion; OMPL's KPIECE1 has none, so it has no effect"),
-    _p("failedExpansionScoreFactor", 0.5, 0.0, 1.0, setter="setFailedExpansionCellScoreFactor", lo_open=True),
+    _p("failedExpansionScoreFactor", 0.5, DBL_EPSILON, 1.0, setter="setFailedExpansionCellScoreFactor",
+       doc="OMPL refuses values below machine epsilon"),
     CELL_SIZE,
 )
 
@@ -144,8 +145,10 @@ BKPIECE_KEYS = (
     AUTO_RANGE,
     _p("BorderFraction", 0.9, DBL_EPSILON, 1.0, setter="setBorderFraction",
        doc="share of time spent on the border; OMPL refuses values below machine epsilon"),
-    _p("FailedExpansionScoreFactor", 0.5, 0.0, 1.0, setter="setFailedExpansionCellScoreFactor", lo_open=True),
-    _p("MinValidPathFraction", 0.5, 0.0, 1.0, setter="setMinValidPathFraction"),
+    _p("FailedExpansionScoreFactor", 0.5, DBL_EPSILON, 1.0, setter="setFailedExpansionCellScoreFactor",
+       doc="OMPL refuses values below machine epsilon"),
+    _p("MinValidPathFraction", 0.5, DBL_EPSILON, 1.0, setter="setMinValidPathFraction",
+       doc="OMPL refuses values below machine epsilon"),
     CELL_SIZE,
 )
 
@@ -188,7 +191,9 @@ FMT_KEYS = (
     _p("Num Samples", 1000.0, 1.0, INF, "int", setter="setNumSamples", soft_hi=MAX_SAMPLES,
        doc="samples FMT* draws before it searches (a million already take GBs of memory)"),
     _bool("Nearest K (0/1)", 1.0, "setNearestK"),
-    _p("Radius Multiplier", 1.1, 0.0, INF, setter="setRadiusMultiplier", lo_open=True),
+    _p("Radius Multiplier", 1.1, 1.0, INF, setter="setRadiusMultiplier",
+       doc="at least 1: below it FMT* gives up its completeness, and OMPL 2.0.1's FMT crashes the process "
+           "(measured from 0.3 down on the UR5, 0.15 on the s-passage)"),
     _bool("Cache CC (0/1)", 1.0, "setCacheCC"),
     _bool("Heuristics (0/1)", 0.0, "setHeuristics"),
     _bool("Extended FMT (0/1)", 1.0, "setExtendedFMT"),
@@ -223,7 +228,8 @@ def defaults(planner: str) -> dict[str, float | None]:
     return {k: s.default for k, s in param_specs(planner).items()}
 
 
-def _canonical(key: str, specs: Mapping[str, ParamSpec]) -> str | None:
+def canonical_key(key: str, specs: Mapping[str, ParamSpec]) -> str | None:
+    """The table's own spelling of a parameter key ('Range' for ' _Range'), or None when it has none."""
     k = key.strip()
     if k in specs:
         return k
@@ -243,7 +249,7 @@ def resolve_params(planner: str, given: Mapping[str, object] | None, *, strict: 
     out = {k: s.default for k, s in specs.items()}
     unknown = []
     for key, raw in (given or {}).items():
-        canon = _canonical(str(key), specs)
+        canon = canonical_key(str(key), specs)
         if canon is None:
             unknown.append(str(key))
             continue

@@ -14,7 +14,6 @@ import warnings
 from collections.abc import Mapping
 
 import numpy as np
-from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
 
@@ -25,7 +24,7 @@ from kauthpy.motion.native import (BACKEND as NATIVE_BACKEND, NATIVE_CLASSES, re
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
-from kauthpy.motion.registry import PlannerEntry, alternatives, available, cpp_twin, get_planner
+from kauthpy.motion.registry import PlannerEntry, available, cpp_twin, get_planner, ompl_refusal, state_count
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
@@ -253,28 +252,26 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         try:
             ss.setup()
         except RuntimeError as e:  # an OMPL exception from the planner's setup
-            raise PlannerError(f"{entry.name} (ompl {entry.ompl_class}) cannot plan in this space: {e}; "
-                               f"supported alternatives: {alternatives(entry.name)}") from None
+            raise ompl_refusal(entry, e) from None
         if reduction is not None:
             return _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common)
         counter.calls = 0
-        ps = ss.solve(limit)
+        try:
+            ps = ss.solve(limit)
+        except RuntimeError as e:  # an OMPL exception from the C++ planner's solve
+            raise ompl_refusal(entry, e) from None
         solve_time = float(ss.getLastPlanComputationTime())
-        notes.extend(_planner_notes(entry, solve_time, limit))
         checks = counter.calls
         status = _status_of(ps)
+        notes.extend(_planner_notes(entry, p, status, solve_time, limit))
         eff = _effective_params(entry, p, planner_obj)
         stats: dict = {}
         if isinstance(planner_obj, PyPlanner):
             out = planner_obj.outcome
             num_states = out.num_states if out else 0
             stats.update(out.stats if out else {})
-        elif entry.ompl_class == "BITstar":
-            num_states = 0  # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
         else:
-            pd = ob.PlannerData(osp.si)
-            ss.getPlannerData(pd)
-            num_states = int(pd.numVertices())
+            num_states = state_count(entry, ss, osp.si)
         dim = layout.dim
         result = dict(status=status, solve_time=solve_time, num_states=num_states, collision_checks=checks,
                       notes=tuple(notes), stats=stats, **{**common, "params": eff})
@@ -296,9 +293,12 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         ss.clear()
 
 
-def _planner_notes(entry: PlannerEntry, solve_time: float, limit: float) -> list[str]:
+def _planner_notes(entry: PlannerEntry, p: dict, status: MotionStatus, solve_time: float, limit: float) -> list[str]:
     """What a C++ planner's run leaves to say: an overrun of its limit, what it cannot report or do."""
     notes = []
+    if entry.ompl_class == "FMT" and status is not MotionStatus.EXACT and solve_time < 0.5 * limit:
+        notes.append(f"FMT* searched all its {int(p.get('Num Samples') or 1000)} samples without connecting the "
+                     "query, long before its time limit; more 'Num Samples' may")
     if solve_time > 1.2 * limit + 0.1:
         notes.append(f"{entry.name} ran {solve_time:.2f} s for a {limit:g} s limit: OMPL's planners look at "
                      "their time limit only between their steps (a batch, a sampling pass)")
@@ -333,7 +333,7 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
     out = run_native(entry, reduction, p, limit, problem, layout, checker, counter)
     checks = counter.calls
     status = _STATUS.get(out.status_name, MotionStatus.UNKNOWN)
-    notes = notes + _planner_notes(entry, out.solve_time, limit)
+    notes = notes + _planner_notes(entry, p, status, out.solve_time, limit)
     if out.finer:
         notes.append("edges checked finer than the planner's resolution on a part of the space shorter than "
                      "its segment (OMPL's own edge check on the reduced space)")

@@ -46,7 +46,7 @@ class CoordinateProjection(ob.ProjectionEvaluator):
         self._ser = space.serialize
         self.default_cells = [float(w) / PROJECTION_DIMENSION_SPLITS for w in widths]
         self.inferCellSizes()  # sizes the cell vector (ompl has no vector setter in the bindings)
-        cells = self.default_cells if cell_size is None or cell_size < 0 else [float(cell_size)] * len(self.coords)
+        cells = self.default_cells if cell_size is None or cell_size <= 0 else [float(cell_size)] * len(self.coords)
         for k, c in enumerate(cells):
             self.setCellSizes(k, c)
 

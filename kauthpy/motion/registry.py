@@ -178,6 +178,29 @@ for _n in ("KPIECE2DPlanner", "KPIECECarPlanner", "KPIECEChainPlanner", "RRT2DPl
     UNSUPPORTED[_n] = "ODE physics planner (KAUTHAM_USE_ODE): not implemented by kauthpy"
 
 
+def ompl_refusal(entry: PlannerEntry, exc: Exception) -> PlannerError:
+    """OMPL's exception from a C++ planner's setup or solve, as a PlannerError in plain words."""
+    text = str(exc).strip() or type(exc).__name__
+    if "PathLengthDirectInfSampler" in text:
+        text = ("its informed sampler takes a single RealVector or SE3 space, and this query's has several "
+                f"parts (two robots, or a base and an arm); OMPL: {text}")
+    return PlannerError(f"{entry.name} (ompl {entry.ompl_class}) refuses to plan: {text}; supported alternatives: "
+                        f"{alternatives(entry.name)}")
+
+
+def state_count(entry: PlannerEntry, ss, si) -> int:
+    """The states an OMPL C++ planner holds after a solve (0 when it cannot tell)."""
+    from ompl import base as ob
+
+    if entry.ompl_class == "BITstar":   # its getPlannerData keeps the SpaceInformation alive forever (wheel 2.0.1)
+        return 0
+    if entry.ompl_class == "FMT":       # its PlannerData takes minutes at a million samples
+        return int(ss.getPlanner().getNumSamples()) + 2   # drawn up front, and the query's two (extended FMT* adds)
+    pd = ob.PlannerData(si)
+    ss.getPlannerData(pd)
+    return int(pd.numVertices())
+
+
 def alternatives(but: str | None = None) -> str:
     """The planners this installation can run, but one, as a comma-separated list."""
     return ", ".join(n for n in available() if n != but)
