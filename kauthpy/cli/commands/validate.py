@@ -6,7 +6,9 @@ at its first Conf and detaches it at its last, as Kautham's GUI does, so the hel
 too. Exit 0 only when every block, every edge, every junction between blocks and every attachment is
 valid; 1 when something collides or leaves its bounds; 2 on bad input, including a task file that
 does not fit its problem (an object, robot or link the problem lacks, Conf rows of no layout of its
-robots). A task file without a Conf is valid with a warning (a plan of no steps writes one).
+robots). A task file without a Conf is valid with a warning (a plan of no steps writes one). Edges
+are checked at the resolution the problem's own planner would use: a path `plan --planner` made with
+another planner was re-validated at that planner's resolution, and may fail here where it is coarser.
 """
 
 from __future__ import annotations
