@@ -281,3 +281,43 @@ def test_an_executable_that_cannot_be_started_is_named(tmp_path):
     garbage.chmod(0o755)
     with pytest.raises(PlannerNotFoundError, match="Exec format error"):
         runner.run("bad", [garbage], time_limit=10)
+
+
+def test_a_run_in_a_daemon_thread_at_exit_leaves_no_group_and_no_folder(tmp_path):
+    """The main thread ends while a daemon thread waits for the planner: the atexit cleanup kills the
+    group, guard included, so it also removes the folder the guard would have removed."""
+    exe, pidfile = sleeper(tmp_path)
+    body = ("import threading, time\n"
+            "def work():\n    try:\n        {run}\n    except BaseException:\n        pass\n"
+            f"threading.Thread(target=work, daemon=True).start()\n"
+            f"while not open({str(pidfile)!r}, 'a+').tell():\n    time.sleep(0.01)")
+    proc, pgid = _runner_process(exe, pidfile, body=body)
+    proc.wait(timeout=30)
+    folder = Path(Path(f"{pidfile}.cwd").read_text().strip())
+    assert folder.name.startswith("kauthpy-sleepy-") and not folder.exists()
+    assert _gone_within(pgid, 3)
+
+
+def test_a_forked_child_does_not_keep_a_killed_parents_planner_alive(tmp_path):
+    """The child inherited the guard's watch pipe: with the parent SIGKILLed the planner lived until
+    its own time limit.  The child now closes it at the fork, and its exit kills nothing of the parent's."""
+    exe, pidfile = sleeper(tmp_path)
+    childfile = tmp_path / "child"
+    body = ("import os, threading, time\n"
+            "threading.Thread(target=lambda: {run}, daemon=True).start()\n"
+            f"while not open({str(pidfile)!r}, 'a+').tell():\n    time.sleep(0.01)\n"
+            "pid = os.fork()\n"
+            f"if pid == 0:\n    time.sleep(30)\n    os._exit(0)\n"
+            f"open({str(childfile)!r}, 'w').write(str(pid))\n"
+            "time.sleep(300)")
+    proc, pgid = _runner_process(exe, pidfile, body=body)
+    deadline = time.monotonic() + 30
+    while not (childfile.exists() and childfile.read_text()) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    child = int(childfile.read_text())
+    try:
+        proc.kill()
+        proc.wait(timeout=30)
+        assert _gone_within(pgid, 3)                    # not the 300 s time limit
+    finally:
+        os.kill(child, signal.SIGKILL)

@@ -33,8 +33,9 @@ from typing import Callable, Collection, Mapping, Sequence
 from . import guard
 from .errors import PlannerCrashError, PlannerNotFoundError, PlannerTimeoutError
 
-# The one mutable module global: process groups of live runs, for the atexit cleanup.
-_LIVE: dict[int, str] = {}
+# The one mutable module global: process groups of live runs, with their folders and the write end of
+# their guards' watch pipes, for the atexit cleanup (and for a forked child to let go of).
+_LIVE: dict[int, tuple[Path, int | None]] = {}
 _LOCK = threading.Lock()
 _PR_SET_CHILD_SUBREAPER = 36
 _TERM_GRACE = 0.5            # seconds between SIGTERM and SIGKILL on a timeout
@@ -70,11 +71,11 @@ def _set_subreaper(on: bool) -> None:
         pass
 
 
-def _register(pgid: int, planner: str) -> None:
+def _register(pgid: int, folder: Path, watch: int | None) -> None:
     with _LOCK:
         if not _LIVE:
             _set_subreaper(True)
-        _LIVE[pgid] = planner
+        _LIVE[pgid] = (folder, watch)
 
 
 def _unregister(pgid: int) -> None:
@@ -122,8 +123,27 @@ def _reap_group(pgid: int, deadline: float) -> None:
 
 @atexit.register
 def _kill_live_groups() -> None:
-    for pgid in list(_LIVE):
-        kill_group(pgid)
+    """At exit with a run still going (a daemon thread's): its group killed, its folder removed."""
+    for pgid, (folder, _) in list(_LIVE.items()):
+        _reap_group(pgid, time.monotonic() + 0.5)     # the guard dies too: the folder is ours to remove
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _forget_runs_in_child() -> None:
+    """In a forked child: the parent's runs are not ours.  Close their watch pipes (else a guard would
+    not see the parent die while the child lives) and keep the child's exit from killing them."""
+    global _LOCK
+    _LOCK = threading.Lock()                 # another thread may have held it at the fork
+    for _, watch in _LIVE.values():
+        if watch is not None:
+            try:
+                os.close(watch)
+            except OSError:
+                pass
+    _LIVE.clear()
+
+
+os.register_at_fork(after_in_child=_forget_runs_in_child)
 
 
 def _executable(planner: str, argv: Sequence[str], hint: str) -> None:
@@ -197,7 +217,7 @@ def run(planner: str, command: Sequence[str] | Callable[[Path], Sequence[str]], 
             except (FileNotFoundError, PermissionError, OSError) as e:
                 raise _cannot_start(planner, argv, e.strerror or str(e), hint) from None
         pgid = proc.pid
-        _register(pgid, planner)
+        _register(pgid, folder, watch)
         timed_out = False
         try:
             try:
