@@ -178,3 +178,23 @@ def test_kautham_warehouse_task_file_replays():
     assert kinds == [(1, "collision"), (2, "junction")], [str(e) for e in report.errors]
     coarse = replay_file(task, tampconfig=cfg, resolution="kautham")
     assert [(e.block, e.kind) for e in coarse.errors] == [(2, "junction")]     # Kautham's own edges pass
+
+
+def test_validate_checks_at_the_resolution_of_the_planner_it_is_told(tmp_path, capsys):
+    """`plan --planner omplPRM` re-validates at PRM's resolution (no Range: kauthpy's caps), coarser
+    than the file's RRTConnect (Range 0.1 -> 0.02): `validate --planner omplPRM` checks as it did."""
+    from kauthpy.model.problem import load_problem
+    from kauthpy.tamp.replay import block_resolution, flags_of
+
+    example = ROOT / "problems" / "bar_doorway.xml"
+    problem = load_problem(example)
+    flags = flags_of(problem.robot_controls)
+    own, _ = block_resolution(problem, flags)
+    prm, _ = block_resolution(problem, flags, planner="omplPRM")
+    rrt, _ = block_resolution(problem, flags, planner="omplRRT")        # inherits the file's Range 0.1
+    assert own.length == pytest.approx(0.02) and rrt.length == own.length and prm.length > 2 * own.length
+    out = tmp_path / "prm.xml"
+    assert main(["plan", str(example), "--planner", "omplPRM", "--seed", "3", "-o", str(out)]) == 0
+    assert main(["validate", str(out), "--problem", str(example), "--planner", "omplPRM"]) == 0
+    assert main(["validate", str(out), "--problem", str(example), "--planner", "omplFoo"]) == 2
+    assert "'omplFoo' is unknown" in capsys.readouterr().err

@@ -155,22 +155,24 @@ def motion_problem_for(problem: Problem, flags: Flags, world, first, last):
                          is_valid_batch=world.is_valid_batch)
 
 
-def block_resolution(problem: Problem, flags: Flags, mode: str = "default"):
-    """The edge resolution the problem's planner would use in this layout."""
+def block_resolution(problem: Problem, flags: Flags, mode: str = "default", planner: str | None = None):
+    """The edge resolution the problem's planner would use in this layout (or `planner`'s, with the
+    file's parameters it has too, as `kauthpy plan --planner` runs it)."""
     from ..motion.params import resolve_params
     from ..motion.registry import get_planner
     from ..motion.space import Layout, edge_resolution
-    from ..planning import planner_params, robot_layouts
+    from ..planning import inherited_params, planner_params, robot_layouts
 
     layout = Layout(robot_layouts(_shadow(problem, flags)))
-    name = problem.planner.name
+    name = planner or problem.planner.name
     try:
         entry = get_planner(name)
         import warnings
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            p = resolve_params(name, planner_params(problem), strict=False)
+            own = planner_params(problem) if name == problem.planner.name else inherited_params(problem, name)[0]
+            p = resolve_params(name, own, strict=False)
         rng, rule = p.get("Range"), entry.range_rule
     except KauthpyError:
         rng, rule = None, False
@@ -193,14 +195,16 @@ def _describe(world, row) -> str:
 
 def replay_task(task: TaskFile, problem: Problem, *, initial_poses: Mapping[str, Sequence[float]] | None = None,
                 control_files: Sequence[str | None] | None = None, prefer: Sequence[Flags] = (),
-                resolution: str = "default", pool: WorldPool | None = None, file: str = "") -> ReplayReport:
-    """Replay `task` on `problem` (see the module docstring); `initial_poses` are axis-angle poses."""
+                resolution: str = "default", pool: WorldPool | None = None, file: str = "",
+                planner: str | None = None) -> ReplayReport:
+    """Replay `task` on `problem` (see the module docstring); `initial_poses` are axis-angle poses;
+    edges at the resolution of `planner` (see block_resolution), else of the problem's."""
     t0 = time.perf_counter()
     report = ReplayReport(file, resolution=resolution)
     own = pool is None
     pool = pool or WorldPool(problem)
     try:
-        _replay(task, problem, initial_poses or {}, control_files, list(prefer), resolution, pool, report)
+        _replay(task, problem, initial_poses or {}, control_files, list(prefer), resolution, pool, report, planner)
     finally:
         if own:
             pool.close()
@@ -208,7 +212,7 @@ def replay_task(task: TaskFile, problem: Problem, *, initial_poses: Mapping[str,
     return report
 
 
-def _replay(task, problem, initial_poses, control_files, prefer, resolution, pool, report) -> None:
+def _replay(task, problem, initial_poses, control_files, prefer, resolution, pool, report, planner=None) -> None:
     from ..motion.validate import validate_path
 
     names = {b.name for b in problem.obstacles}
@@ -267,7 +271,7 @@ def _replay(task, problem, initial_poses, control_files, prefer, resolution, poo
         prev_flags = flags
         rows = seg.array()
         world = pool.get(flags)
-        res, layout = block_resolution(problem, flags, resolution)
+        res, layout = block_resolution(problem, flags, resolution, planner)
         rows, nudged = _snap_to_bounds(layout, rows)
         broken = _broken_quaternion(layout, rows)
         if broken is not None:
@@ -442,7 +446,7 @@ def config_layouts(problem: Problem, config) -> list[Flags]:
 
 
 def replay_file(taskfile: str | Path, *, problem: str | Path | None = None, tampconfig: str | Path | None = None,
-                models: tuple = (), resolution: str = "default") -> ReplayReport:
+                models: tuple = (), resolution: str = "default", planner: str | None = None) -> ReplayReport:
     """Read a task file and replay it against a problem file or a tampconfig (which names the problem)."""
     task = read_taskfile(taskfile)
     initial: dict[str, tuple[float, ...]] = {}
@@ -467,7 +471,7 @@ def replay_file(taskfile: str | Path, *, problem: str | Path | None = None, tamp
         raise KauthpyError("replaying a task file needs its problem (--problem) or its tampconfig (--tampconfig)")
     prefer.append(flags_of(prob.robot_controls))
     return replay_task(task, prob, initial_poses=initial, prefer=prefer, resolution=resolution,
-                       file=os.fspath(taskfile))
+                       file=os.fspath(taskfile), planner=planner)
 
 
 __all__ = ["BlockReport", "ReplayIssue", "ReplayReport", "block_resolution", "config_layouts", "replay_file",

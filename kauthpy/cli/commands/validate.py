@@ -7,8 +7,8 @@ too. Exit 0 only when every block, every edge, every junction between blocks and
 valid; 1 when something collides or leaves its bounds; 2 on bad input, including a task file that
 does not fit its problem (an object, robot or link the problem lacks, Conf rows of no layout of its
 robots). A task file without a Conf is valid with a warning (a plan of no steps writes one). Edges
-are checked at the resolution the problem's own planner would use: a path `plan --planner` made with
-another planner was re-validated at that planner's resolution, and may fail here where it is coarser.
+are checked at the resolution the problem's own planner would use; for a path `plan --planner NAME`
+made, give the same --planner NAME (its resolution may be coarser than the problem's planner's).
 """
 
 from __future__ import annotations
@@ -30,6 +30,9 @@ def add_arguments(p) -> None:
     g.add_argument("--tampconfig", metavar="CFG.xml", help="the tampconfig that produced it (names the problem)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge resolution: kauthpy's default (finer) or Kautham's own rule")
+    p.add_argument("--planner", metavar="NAME",
+                   help="check edges at this planner's resolution, as `kauthpy plan --planner NAME` planned them "
+                        "(default: the problem's planner)")
     add_models(p)
     add_json(p)
 
@@ -37,8 +40,12 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     from ...tamp.replay import replay_file
 
+    if args.planner is not None:
+        from ...motion.registry import get_planner
+
+        get_planner(args.planner)           # an unknown name is refused before any work
     report = replay_file(args.taskfile, problem=args.problem, tampconfig=args.tampconfig,
-                         models=tuple(args.models), resolution=args.resolution)
+                         models=tuple(args.models), resolution=args.resolution, planner=args.planner)
     misfit = None
     if report.mismatched:                       # bad input: one line, the file and the block's line
         first = report.mismatched[0]
