@@ -117,11 +117,14 @@ def planner_params(problem: Problem) -> dict[str, str]:
 
 
 def inherited_params(problem: Problem, planner: str) -> tuple[dict[str, str], list[str]]:
-    """The file's planner parameters that another planner has too, and the keys it lacks."""
+    """The file's planner parameters that `planner` has too, and the keys it lacks (the file's own
+    planner has them all, unknown keys included: resolve_params warns about those, as Kautham ignores them)."""
     from .motion.params import canonical_key, param_specs
 
-    specs = param_specs(planner)
     own = planner_params(problem)
+    if planner == problem.planner.name:
+        return dict(own), []
+    specs = param_specs(planner)
     return ({k: v for k, v in own.items() if canonical_key(k, specs)},
             [k for k in own if not canonical_key(k, specs)])
 
@@ -161,9 +164,7 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
     try:
         mp = motion_problem(problem, world, init_controls, goal_controls)
         merged = {}
-        if name == problem.planner.name:
-            merged = dict(planner_params(problem))
-        elif inherit:
+        if name == problem.planner.name or inherit:
             merged, lacks = inherited_params(problem, name)
             if lacks:
                 warnings.warn(f"{name} has no {', '.join(lacks)}: the file's value{'s' if len(lacks) > 1 else ''} "

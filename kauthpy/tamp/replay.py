@@ -161,7 +161,7 @@ def block_resolution(problem: Problem, flags: Flags, mode: str = "default", plan
     from ..motion.params import resolve_params
     from ..motion.registry import get_planner
     from ..motion.space import Layout, edge_resolution
-    from ..planning import inherited_params, planner_params, robot_layouts
+    from ..planning import inherited_params, robot_layouts
 
     layout = Layout(robot_layouts(_shadow(problem, flags)))
     name = planner or problem.planner.name
@@ -171,8 +171,7 @@ def block_resolution(problem: Problem, flags: Flags, mode: str = "default", plan
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            own = planner_params(problem) if name == problem.planner.name else inherited_params(problem, name)[0]
-            p = resolve_params(name, own, strict=False)
+            p = resolve_params(name, inherited_params(problem, name)[0], strict=False)
         rng, rule = p.get("Range"), entry.range_rule
     except KauthpyError:
         rng, rule = None, False
