@@ -147,13 +147,13 @@ def located(exc: PlannerError, problem: Problem, planner: str, overrides, inheri
 def plan(problem: Problem, *, planner: str | None = None, params: dict | None = None,
          time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
          world: PybulletWorld | None = None, init_controls=None, goal_controls=None,
-         time_cap: float | None = None, inherit: bool = False) -> PlanOutcome:
+         time_cap: float | None = None, inherit: bool = False, restarts: bool = True) -> PlanOutcome:
     """Solve the problem's query (or the given one) and re-validate the path independently.
 
     A planner other than the file's starts from its defaults, as Kautham's setPlannerByName does,
     or with inherit from the file's parameters it has too (`kauthpy plan --planner`; a warning
     names those it lacks).  time_cap: at most these seconds, whatever the time limit (a TAMP run's
-    remaining budget)."""
+    remaining budget).  restarts False: omplRRT grows one tree only, as Kautham's (motion/restarts.py)."""
     name = planner or problem.planner.name
     try:
         get_planner(name)                       # before any work, and placed at the file's <Name>
@@ -180,7 +180,8 @@ def plan(problem: Problem, *, planner: str | None = None, params: dict | None = 
                     time_limit = float(resolve_params(name, merged, strict=False)["_Max Planning Time"])
             time_limit = min(time_limit, time_cap)
         try:
-            result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution)
+            result = solve(mp, name, merged, time_limit=time_limit, seed=seed, resolution=resolution,
+                           restarts=restarts)
         except PlannerError as exc:
             raise located(exc, problem, name, params, inherit) from None
         failures = []

@@ -40,6 +40,8 @@ from kauthpy.model.controls import ControlSet, base_pose
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import CoordinateProjection
 from kauthpy.motion.registry import PlannerEntry, apply_parameters, ompl_refusal, state_count
+from kauthpy.motion.restarts import PLANNERS as RESTARTING
+from kauthpy.motion.restarts import Trees, solve_restarting, tree_states
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.space import DBL_EPS, CheckCounter, Layout, MotionChecker, _capsule
 
@@ -547,6 +549,7 @@ class NativeOutcome:
     table: bool = False          # did a slice table decide the states (TableMotionValidator)
     finer: bool = False          # edges counted finer than the planner's resolution (a short leaf)
     cell_size: float | None = None   # the projection's cell size (KPIECE family)
+    trees: Trees | None = None       # the restarting solve's trees (restarts.py), None without restarts
 
 
 class ReducedProjection(CoordinateProjection):
@@ -581,7 +584,7 @@ def _build(entry: PlannerEntry, si, rsp: ReducedSpace, p: dict, layout: Layout, 
 
 
 def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, problem: MotionProblem,
-               layout: Layout, checker: MotionChecker, counter: CheckCounter) -> NativeOutcome:
+               layout: Layout, checker: MotionChecker, counter: CheckCounter, restarts: bool = True) -> NativeOutcome:
     """Plan with OMPL's C++ planner on the reduced space; the path comes back as full conf rows."""
     python_mv = entry.name in NATIVE_CLASSES
     rsp = ReducedSpace(red, {leaf.name: float(n) for leaf, n in zip(layout.leaves, checker.leaf_lengths)},
@@ -603,15 +606,25 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
     keep: list = []
     planner = _build(entry, si, rsp, p, layout, keep)
     ss.setPlanner(planner)
+    trees = None
     try:
         try:
             ss.setup()
             counter.calls = 0
-            ps = ss.solve(limit)
+            if restarts and entry.name in RESTARTING:
+                trees = solve_restarting(planner, lambda: _build(entry, si, rsp, p, layout, keep),
+                                         ss.getProblemDefinition(), limit, counter)
+                ps = trees.status
+            else:
+                ps = ss.solve(limit)
         except RuntimeError as e:  # an OMPL exception: the planner refuses a setting or this space
             raise ompl_refusal(entry, e) from None
-        solve_time = float(ss.getLastPlanComputationTime())
-        n = state_count(entry, ss, si)
+        if trees is None:
+            solve_time = float(ss.getLastPlanComputationTime())
+            n = state_count(entry, ss, si)
+        else:
+            solve_time = trees.solve_time
+            n = tree_states(trees, si)
         name = ps.getStatus().name
         path, exact, diff = None, False, math.nan
         if ss.haveSolutionPath():
@@ -620,9 +633,12 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
             exact = ss.haveExactSolutionPath()
             diff = float(ss.getProblemDefinition().getSolutionDifference())
         cell = float(planner.getProjectionEvaluator().getCellSizes()[0]) if keep else None
-        return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None, rsp.finer, cell)
+        return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None, rsp.finer, cell,
+                             trees)
     finally:
         ss.clear()
+        for extra in (trees.planners[1:] if trees is not None else ()):
+            extra.clear()
         if mv is not None:
             mv.rsp = mv.checker = None          # break the Python -> SpaceInformation -> validator cycle
             mv.known = mv.free = None

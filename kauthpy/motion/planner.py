@@ -26,6 +26,8 @@ from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
 from kauthpy.motion.registry import PlannerEntry, available, cpp_twin, get_planner, ompl_refusal, state_count
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
+from kauthpy.motion.restarts import PLANNERS as RESTARTING
+from kauthpy.motion.restarts import solve_restarting, tree_states
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
 from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, UniformStream, ValidSampler,
@@ -124,7 +126,8 @@ def _empty(dim: int) -> np.ndarray:
 
 def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str] | None = None, *,
           time_limit: float | None = None, seed: int | None = None, resolution: str = "default",
-          strict_params: bool = False, box_sampling: str = "refuse", backend: str = "auto") -> MotionResult:
+          strict_params: bool = False, box_sampling: str = "refuse", backend: str = "auto",
+          restarts: bool = True) -> MotionResult:
     """Plan init -> goal with a Kautham-named planner and Kautham parameter keys.
 
     time_limit None means `_Max Planning Time`.  seed None draws one (reported in the result).
@@ -224,7 +227,7 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
 
     with ompl_log_level(_messages["level"]):
         return _run(problem, entry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
-                    notes, common, reduction)
+                    notes, common, reduction, restarts=restarts)
 
 
 def prepare_tables(problem: MotionProblem) -> None:
@@ -239,7 +242,7 @@ def _resolution_dict(res: EdgeResolution, leaf_lengths: np.ndarray, layout: Layo
 
 
 def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, sampler, vsampler, rng,
-         notes, common, reduction=None) -> MotionResult:
+         notes, common, reduction=None, *, restarts: bool = True) -> MotionResult:
     ctx = PlanningContext(problem, layout, osp, checker, sampler, vsampler, rng, problem.init, problem.goal)
     # set on the SpaceInformation itself: its binding then lets the GC see the callback cycle
     osp.si.setStateValidityChecker(ompl_validity_fn(osp, checker.row_valid, counter))
@@ -248,30 +251,39 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
     # the reduced-space run needs this full-space setup only for simplification (its PathSimplifier)
     planner_obj = entry.build(ctx, osp.si, p) if reduction is None else og.RRTConnect(osp.si)
     ss.setPlanner(planner_obj)
+    trees = None
     try:
         try:
             ss.setup()
         except RuntimeError as e:  # an OMPL exception from the planner's setup
             raise ompl_refusal(entry, e) from None
         if reduction is not None:
-            return _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common)
+            return _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common,
+                           restarts)
         counter.calls = 0
         try:
-            ps = ss.solve(limit)
+            if restarts and entry.name in RESTARTING:
+                trees = solve_restarting(planner_obj, lambda: entry.build(ctx, osp.si, p),
+                                         ss.getProblemDefinition(), limit, counter)
+                ps = trees.status
+            else:
+                ps = ss.solve(limit)
         except RuntimeError as e:  # an OMPL exception from the C++ planner's solve
             raise ompl_refusal(entry, e) from None
-        solve_time = float(ss.getLastPlanComputationTime())
+        solve_time = float(ss.getLastPlanComputationTime()) if trees is None else trees.solve_time
         checks = counter.calls
         status = _status_of(ps)
         notes.extend(_planner_notes(entry, p, status, solve_time, limit))
         eff = _effective_params(entry, p, planner_obj)
         stats: dict = {}
         if isinstance(planner_obj, PyPlanner):
-            out = planner_obj.outcome
-            num_states = out.num_states if out else 0
-            stats.update(out.stats if out else {})
+            outs = [t.outcome for t in (trees.planners if trees else [planner_obj])]
+            num_states = sum(o.num_states for o in outs if o)
+            stats.update(outs[-1].stats if outs[-1] else {})
         else:
-            num_states = state_count(entry, ss, osp.si)
+            num_states = state_count(entry, ss, osp.si) if trees is None else tree_states(trees, osp.si)
+        if trees is not None:
+            stats.update(trees.stats())
         dim = layout.dim
         result = dict(status=status, solve_time=solve_time, num_states=num_states, collision_checks=checks,
                       notes=tuple(notes), stats=stats, **{**common, "params": eff})
@@ -288,8 +300,11 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
                        limit)
     finally:
         osp.si.clearValidStateSamplerAllocator()
-        if isinstance(planner_obj, PyPlanner):
-            planner_obj.ctx = None
+        for tree in (trees.planners if trees is not None else [planner_obj]):
+            if isinstance(tree, PyPlanner):
+                tree.ctx = None
+            if tree is not planner_obj:
+                tree.clear()
         ss.clear()
 
 
@@ -328,9 +343,10 @@ def _finish(path, ss, p, layout, osp, counter, checker, stats, result, limit: fl
                         **result)
 
 
-def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common) -> MotionResult:
+def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reduction, notes, common,
+            restarts: bool) -> MotionResult:
     """Solve with OMPL's C++ planner on the reduced space; simplify on the full space's setup."""
-    out = run_native(entry, reduction, p, limit, problem, layout, checker, counter)
+    out = run_native(entry, reduction, p, limit, problem, layout, checker, counter, restarts)
     checks = counter.calls
     status = _STATUS.get(out.status_name, MotionStatus.UNKNOWN)
     notes = notes + _planner_notes(entry, p, status, out.solve_time, limit)
@@ -342,7 +358,8 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
         eff["Range"] = layout.max_extent * MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
     if "Cell Size" in eff and out.cell_size is not None:
         eff["Cell Size"] = out.cell_size
-    stats = {"reduced_dimension": reduction.dim, "slice_table": out.table}
+    stats = {"reduced_dimension": reduction.dim, "slice_table": out.table,
+             **(out.trees.stats() if out.trees is not None else {})}
     result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
                   notes=tuple(notes), stats=stats, **{**common, "params": eff})
     dim = layout.dim

@@ -27,15 +27,19 @@ class RRT(PyPlanner):
         super().__init__(ctx, si)
         self.max_distance = range
         self.goal_bias = goal_bias
+        self.grown = None       # (tree, parents, [closest node, its distance to the goal]) once planning began
 
     def plan(self, ptc) -> PlanOutcome:
+        """Grow the tree until ptc() or the goal; a later call goes on with the same tree, as OMPL's."""
         ctx = self.ctx
         lay, rng, chk, smp = ctx.layout, ctx.rng, ctx.checker, ctx.sampler
-        tree = RowStore(lay)
-        parents = [-1]
-        tree.add(ctx.start)
         goal = ctx.goal
-        approx, approx_d = 0, lay.distance(ctx.start, goal)
+        if self.grown is None:
+            tree = RowStore(lay)
+            tree.add(ctx.start)
+            self.grown = (tree, [-1], [0, lay.distance(ctx.start, goal)])
+        tree, parents, best = self.grown
+        approx, approx_d = best
         solution = -1
         while not ptc():
             r = goal if rng.random() < self.goal_bias else smp.sample_uniform()
@@ -51,6 +55,7 @@ class RRT(PyPlanner):
                     break
                 if dg < approx_d:
                     approx, approx_d = j, dg
+        best[:] = approx, approx_d
         n = len(tree)
         if solution >= 0:
             return PlanOutcome(EXACT, [tree.row(k).copy() for k in trace(parents, solution)], 0.0, n)

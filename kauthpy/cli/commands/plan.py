@@ -23,6 +23,9 @@ def add_arguments(p) -> None:
                    help="planning time limit (default: the file's _Max Planning Time)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    p.add_argument("--no-restarts", dest="restarts", action="store_false",
+                   help="omplRRT grows one tree only, as Kautham's (default: new trees beside a tree that has not "
+                   "reached the goal, on a schedule of collision checks)")
     p.add_argument("--picture", metavar="PNG",
                    help="also draw the scene and the path (the init and the goal when no path is found) as a PNG")
     add_models(p)
@@ -57,7 +60,8 @@ def run(args) -> int:
     for w in problem.warnings:
         print(f"warning: {w}", file=sys.stderr)
     outcome = plan(problem, planner=args.planner, params=parse_params(args.param),
-                   time_limit=args.time, seed=args.seed, resolution=args.resolution, inherit=True)
+                   time_limit=args.time, seed=args.seed, resolution=args.resolution, inherit=True,
+                   restarts=args.restarts)
     r = outcome.result
     if picture is not None:
         found = r.path is not None and len(r.path) > 0
@@ -76,6 +80,10 @@ def run(args) -> int:
             print(f"path length:      {r.length:.4f} (before simplification {r.raw_length:.4f})")
             print(f"path states:      {len(r.path)}")
         print(f"planner states:   {r.num_states}")
+        if r.stats.get("trees", 1) > 1:
+            won = r.stats.get("winning_tree")
+            print(f"planner trees:    {r.stats['trees']} (restarts; "
+                  + (f"tree {won + 1} reached the goal)" if won is not None else "none reached the goal)"))
         print(f"collision checks: {r.collision_checks}")
         if outcome.failures:
             print(f"re-validation:    FAILED at {len(outcome.failures)} place(s): {outcome.failures[:3]}")

@@ -1,0 +1,77 @@
+"""omplRRT's restarts (motion/restarts.py): new trees beside one that has not reached the goal, on a
+schedule of collision checks, so a seed repeats exactly; the first tree to the goal wins."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from kauthpy.motion.planner import solve
+from kauthpy.motion.restarts import GROWTH, UNIT
+from kauthpy.motion.validate import validate_path
+from kauthpy.planning import planner_params
+
+from corpus import DEMOS
+from test_motion_toys import point2d
+
+# the goal (0.9, 0.9) walled in on the two sides the box leaves open: no tree ever reaches it
+SEALED = [(0.8, 0.8, 1.0, 0.82), (0.8, 0.8, 0.82, 1.0)]
+UR5 = "UR5/ur5_table.xml"
+corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpus is not present")
+
+
+@pytest.mark.parametrize("backend", ["auto", "python"])
+def test_trees_follow_the_schedule_of_checks(backend):
+    """Round k starts tree k after every older tree j made UNIT * GROWTH**(k - j) checks."""
+    r = solve(point2d(SEALED), "omplRRT", {"Range": 0.05, "_Max Planning Time": 0.6}, seed=3, backend=backend)
+    assert not r.solved and r.stats["winning_tree"] is None
+    checks = r.stats["tree_checks"]
+    n = r.stats["trees"]
+    assert n == len(checks) >= 3
+    assert checks == sorted(checks, reverse=True)
+    for j in range(n - 1):                      # every older tree finished round n - 1 before tree n - 1 began
+        assert checks[j] >= UNIT * GROWTH ** (n - 1 - j)
+        assert checks[j] < UNIT * GROWTH ** (n - j) + 200      # a round ends at the first step past its budget
+    assert r.num_states > n
+
+
+def test_one_tree_without_restarts():
+    r = solve(point2d(SEALED), "omplRRT", {"Range": 0.05, "_Max Planning Time": 0.3}, seed=3, restarts=False)
+    assert not r.solved and "trees" not in r.stats
+
+
+def test_other_planners_grow_one_tree():
+    r = solve(point2d(SEALED), "omplRRTConnect", {"Range": 0.05, "_Max Planning Time": 0.3}, seed=3)
+    assert not r.solved and "trees" not in r.stats
+
+
+@corpus
+@pytest.mark.parametrize("seed", [1, 2, 5])
+def test_a_later_tree_solves_the_ur5_seeds_one_tree_misses(loaded, seed):
+    """Seeds 1, 2 and 5 leave RRT's first tree above the table for 13 s or more (benchmarks/rrt_tail.py)."""
+    pr, _, mp = loaded(UR5)
+    params = planner_params(pr)
+    runs = [solve(mp, "omplRRT", params, seed=seed, resolution="kautham", time_limit=5.0) for _ in range(2)]
+    r = runs[0]
+    assert r.solved and r.stats["winning_tree"] >= 1
+    assert validate_path(mp, r.raw_path, r.edge_resolution) == []
+    # the schedule counts checks, not seconds: the same seed grows the same trees to the same path
+    assert runs[1].stats["tree_checks"] == r.stats["tree_checks"]
+    assert np.array_equal(runs[1].raw_path, r.raw_path)
+    first = r.stats["tree_checks"][0]
+    one = solve(mp, "omplRRT", params, seed=seed, resolution="kautham", time_limit=1.0, restarts=False)
+    assert not one.solved or one.collision_checks > first     # one tree needs more than it was given here
+
+
+@corpus
+def test_plan_prints_the_trees_and_no_restarts_turns_them_off(tmp_path):
+    base = [sys.executable, "-m", "kauthpy.cli.main", "plan", str(DEMOS / UR5), "--seed", "1", "--resolution", "kautham"]
+    on = subprocess.run(base + ["-o", str(tmp_path / "p.xml")], capture_output=True, text=True, timeout=120)
+    assert on.returncode == 0, on.stderr
+    assert "planner trees:    2 (restarts; tree 2 reached the goal)" in on.stdout
+    off = subprocess.run(base + ["--no-restarts", "--time", "0.3"], capture_output=True, text=True, timeout=120)
+    assert off.returncode != 0 and "planner trees" not in off.stdout
+    assert "no exact solution within the time limit" in off.stderr
