@@ -1,5 +1,5 @@
 """omplRRT's restarts (motion/restarts.py): new trees beside one that has not reached the goal, on a
-schedule of collision checks, so a seed repeats exactly; the first tree to the goal wins."""
+schedule of iterations, so a seed repeats exactly; the first tree to the goal wins."""
 
 from __future__ import annotations
 
@@ -24,17 +24,17 @@ corpus = pytest.mark.skipif(not DEMOS.is_dir(), reason="the shared Kautham corpu
 
 
 @pytest.mark.parametrize("backend", ["auto", "python"])
-def test_trees_follow_the_schedule_of_checks(backend):
-    """Round k starts tree k after every older tree j made UNIT * GROWTH**(k - j) checks."""
+def test_trees_follow_the_schedule_of_iterations(backend):
+    """Round k starts tree k after every older tree j ran UNIT * GROWTH**(k - j) iterations."""
     r = solve(point2d(SEALED), "omplRRT", {"Range": 0.05, "_Max Planning Time": 0.6}, seed=3, backend=backend)
     assert not r.solved and r.stats["winning_tree"] is None
-    checks = r.stats["tree_checks"]
+    steps = r.stats["tree_steps"]
     n = r.stats["trees"]
-    assert n == len(checks) >= 3
-    assert checks == sorted(checks, reverse=True)
-    for j in range(n - 1):                      # every older tree finished round n - 1 before tree n - 1 began
-        assert checks[j] >= UNIT * GROWTH ** (n - 1 - j)
-        assert checks[j] < UNIT * GROWTH ** (n - j) + 200      # a round ends at the first step past its budget
+    assert n == len(steps) >= 3
+    assert steps == sorted(steps, reverse=True)
+    for j in range(n - 1):      # every older tree ran its round n - 1 before tree n - 1 began; round n is cut short
+        assert UNIT * GROWTH ** (n - 1 - j) <= steps[j] <= UNIT * GROWTH ** (n - j)
+    assert steps[-1] <= UNIT * GROWTH
     assert r.num_states > n
 
 
@@ -59,11 +59,8 @@ def test_a_later_tree_solves_the_ur5_seeds_one_tree_misses(loaded, seed):
     assert r.solved and r.stats["winning_tree"] >= 1
     assert validate_path(mp, r.raw_path, r.edge_resolution) == []
     # the schedule counts checks, not seconds: the same seed grows the same trees to the same path
-    assert runs[1].stats["tree_checks"] == r.stats["tree_checks"]
+    assert runs[1].stats["tree_steps"] == r.stats["tree_steps"]
     assert np.array_equal(runs[1].raw_path, r.raw_path)
-    first = r.stats["tree_checks"][0]
-    one = solve(mp, "omplRRT", params, seed=seed, resolution="kautham", time_limit=1.0, restarts=False)
-    assert not one.solved or one.collision_checks > first     # one tree needs more than it was given here
 
 
 @corpus

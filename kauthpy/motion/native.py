@@ -613,7 +613,7 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
             counter.calls = 0
             if restarts and entry.name in RESTARTING:
                 trees = solve_restarting(planner, lambda: _build(entry, si, rsp, p, layout, keep),
-                                         ss.getProblemDefinition(), limit, counter)
+                                         ss.getProblemDefinition(), limit)
                 ps = trees.status
             else:
                 ps = ss.solve(limit)

@@ -264,7 +264,7 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         try:
             if restarts and entry.name in RESTARTING:
                 trees = solve_restarting(planner_obj, lambda: entry.build(ctx, osp.si, p),
-                                         ss.getProblemDefinition(), limit, counter)
+                                         ss.getProblemDefinition(), limit)
                 ps = trees.status
             else:
                 ps = ss.solve(limit)
