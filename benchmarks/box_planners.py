@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
               "and Table_Rooms' spaces: the rows with a Range are the same runs with one fitted to the space "
               "(`--param Range=...`). BIT* is refused where the reduced space has several parts (two robots, a "
               "base and an arm): OMPL's informed sampler takes one RealVector or SE3 space. The UR5 rows are "
-              "not the file's planner (omplRRT, 15 of 20, see above)."]
+              "not the file's planner (omplRRT: one tree 15 of 20, with kauthpy's restarts 20 of 20, see above)."]
     return publish(HEADING, "\n".join(lines), args.no_docs)
 
 

@@ -62,6 +62,10 @@ EXTRA = {
 
 
 NOTES = [
+    "The UR5's omplRRT runs with kauthpy's restarts (kauthpy/motion/restarts.py: new trees beside "
+    "one that has not reached the goal, on a schedule of iterations; the time is the whole run's, "
+    "all its trees). One tree, as Kautham grows it (`kauthpy plan --no-restarts`), solves 15 of "
+    "these 20 seeds, Kautham's 16 (docs/benchmarks.md, \"UR5 RRT: the seeds that miss\").",
     "Backends (the `backend` column, MotionResult.backend): `ompl-reduced` is OMPL's C++ RRT / "
     "RRTConnect on the exact reduced space of an axis-separable affine control map "
     "(kauthpy/motion/native.py: one RealVector leaf per R3 / R^n part of the full space, each control "
