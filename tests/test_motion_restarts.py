@@ -72,3 +72,18 @@ def test_plan_prints_the_trees_and_no_restarts_turns_them_off(tmp_path):
     off = subprocess.run(base + ["--no-restarts", "--time", "0.3"], capture_output=True, text=True, timeout=120)
     assert off.returncode != 0 and "planner trees" not in off.stdout
     assert "no exact solution within the time limit" in off.stderr
+
+
+@corpus
+def test_benchmark_configurations_record_the_restarts():
+    from kauthpy.bench.plan import plan_benchmark
+    from kauthpy.bench.zygote import PlannerRuns
+
+    file = DEMOS / "Cube-sPassage_R2" / "benchmarking_RRT-RRTstar.xml"
+    on, off = plan_benchmark(file), plan_benchmark(file, restarts=False)
+    rows = {c.planner: c.settings for e in on.experiments for c in e.configs}
+    rows_off = {c.planner: c.settings for e in off.experiments for c in e.configs}
+    assert rows["omplRRT"][-1] == "restarts = 1" and rows_off["omplRRT"][-1] == "restarts = 0"
+    assert rows["omplRRTStar"] == rows_off["omplRRTStar"] and not any("restarts" in s for s in rows["omplRRTStar"])
+    assert on.digest != off.digest                   # a folder of one is not resumed as the other
+    assert PlannerRuns.for_plan(on).restarts and not PlannerRuns.for_plan(off).restarts

@@ -59,6 +59,7 @@ class BenchmarkPlan:
     models: tuple[str, ...]
     resolution: str
     digest: str
+    restarts: bool = True               # omplRRT's restarts (motion/restarts.py); False: one tree, as Kautham
 
     @property
     def db_name(self) -> str:
@@ -186,10 +187,12 @@ def _configs(exp: ExperimentSpec, file: str, notes: list[str]) -> list[PlannerCo
 
 def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] = (),
                    resolution: str = "default", max_time: float | None = None,
-                   run_count: int | None = None) -> BenchmarkPlan:
+                   run_count: int | None = None, restarts: bool = True) -> BenchmarkPlan:
     """Plan a benchmark file (or parsed spec): configurations, log names and the digest."""
     if resolution not in ("default", "kautham"):
         raise KauthpyError(f"resolution must be 'default' or 'kautham', found {resolution!r}")
+    from ..motion.restarts import PLANNERS as RESTARTING
+
     if not isinstance(spec, BenchmarkSpec):
         spec = parse_benchmark(spec)
     file = str(spec.file)
@@ -200,7 +203,8 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
             e = dataclasses.replace(e, max_time=float(max_time) if max_time is not None else e.max_time,
                                     run_count=int(run_count) if run_count is not None else e.run_count)
         notes: list[str] = []
-        configs = _configs(e, file, notes)
+        configs = [dataclasses.replace(c, settings=(*c.settings, f"restarts = {int(restarts)}"))
+                   if c.planner in RESTARTING else c for c in _configs(e, file, notes)]
         scene = parse_problem(e.problems[0].file)
         for entry in e.problems[1:]:
             if _scene_key(parse_problem(entry.file)) != _scene_key(scene):
@@ -230,7 +234,8 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
          "configs": [[c.name, c.planner, list(c.settings), _sha256(c.problem_file)] for c in x.configs]}
         for x in exps]}
     digest = "sha256:" + hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
-    return BenchmarkPlan(spec.file, tuple(exps), tuple(str(m) for m in models), resolution, digest)
+    return BenchmarkPlan(spec.file, tuple(exps), tuple(str(m) for m in models), resolution, digest,
+                         bool(restarts))
 
 
 def jobs_of(plan: BenchmarkPlan, seed: int) -> list[Job]:

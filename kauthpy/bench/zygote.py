@@ -41,12 +41,13 @@ class PlannerRuns:
     experiments: tuple[tuple[str, tuple[tuple[str, tuple[tuple[str, str], ...]], ...]], ...]
     models: tuple[str, ...] = ()
     resolution: str = "default"
+    restarts: bool = True
 
     @classmethod
     def for_plan(cls, plan: BenchmarkPlan) -> "PlannerRuns":
         """The run function of a plan: scene file and (planner file, overrides) per configuration."""
         return cls(tuple((str(e.scene_file), tuple((str(c.problem_file), c.overrides) for c in e.configs))
-                         for e in plan.experiments), plan.models, plan.resolution)
+                         for e in plan.experiments), plan.models, plan.resolution, plan.restarts)
 
     def load(self):
         """Load every experiment's problem and collision world (in the zygote, before any fork)."""
@@ -77,7 +78,7 @@ class PlannerRuns:
 
         problem, world, overrides = ctx[(job.experiment, job.config)]
         out = plan(problem, params=overrides, time_limit=job.time_limit, seed=job.seed,
-                   resolution=self.resolution, world=world)
+                   resolution=self.resolution, world=world, restarts=self.restarts)
         r = out.result
         exact = r.status.name == "EXACT"
         approx = r.status.name == "APPROXIMATE"

@@ -34,6 +34,9 @@ def add_arguments(p) -> None:
                    help="override every experiment's maxTime")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    p.add_argument("--no-restarts", dest="restarts", action="store_false",
+                   help="omplRRT grows one tree only, as Kautham's (default: kauthpy's restarts; its "
+                   "configurations record 'restarts = 1' or '0')")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_models(p)
 
@@ -46,7 +49,8 @@ def _report(args) -> int:
     given = [name for name, used in (("-o", args.output), ("--seed", args.seed is not None),
                                      ("--jobs", args.jobs != 1), ("--scheduler", args.scheduler),
                                      ("--runs", args.runs is not None), ("--max-time", args.max_time is not None),
-                                     ("--resolution", args.resolution != "default"), ("--models", args.models))
+                                     ("--resolution", args.resolution != "default"), ("--models", args.models),
+                                     ("--no-restarts", not args.restarts))
              if used]
     if given:
         raise KauthpyError(f"{', '.join(given)}: {'not an option' if len(given) == 1 else 'not options'} of "
@@ -85,7 +89,7 @@ def run(args) -> int:
     from ...bench.runner import plan_benchmark, run_benchmark
 
     plan = plan_benchmark(args.file, models=tuple(args.models), resolution=args.resolution,
-                          max_time=args.max_time, run_count=args.runs)
+                          max_time=args.max_time, run_count=args.runs, restarts=args.restarts)
     out = Path(args.output)
     bar = None
 
