@@ -212,20 +212,22 @@ class Kautham:
         self.params = trial
         self._changed()
 
-    def solve(self, time_limit: float | None = None, seed: int | None = None) -> bool:
-        """Plan the current query; True if an exact, re-validated path was found."""
+    def solve(self, time_limit: float | None = None, seed: int | None = None, *, restarts: bool = True) -> bool:
+        """Plan the current query; True if an exact, re-validated path was found (restarts: omplRRT's)."""
         from .planning import plan
 
         p = self._need()
         if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, numbers.Real)
                                        or not 0 < time_limit <= MAX_TIME):
             raise KauthpyError(f"solve: time_limit must be seconds in (0, {MAX_TIME:g}], found {time_limit!r}")
+        if not isinstance(restarts, bool):
+            raise KauthpyError(f"solve: restarts must be True or False, found {restarts!r}")
         self._changed()                                   # a solve that raises leaves no old answer
         # plan() starts from the file's parameters for the file's planner, from defaults for another
         try:
             self.outcome = plan(p, planner=self.planner, params=dict(self.params) or None,
                                 time_limit=None if time_limit is None else float(time_limit), seed=seed,
-                                world=self.world, init_controls=p.init, goal_controls=p.goal)
+                                world=self.world, init_controls=p.init, goal_controls=p.goal, restarts=restarts)
         finally:
             self.world.set_conf(p.conf(p.init))           # the robots back at the query's init
         return self.outcome.solved

@@ -81,6 +81,7 @@ def test_obstacles_move_and_come_back(k):
     (lambda k: k.set_planner_parameter("Range", "1_0"), "'1_0' is not valid"),
     (lambda k: k.solve(seed="a"), "seed must be a non-negative integer"),
     (lambda k: k.solve(time_limit="x"), "time_limit must be seconds"),
+    (lambda k: k.solve(restarts="no"), "restarts must be True or False"),
     (lambda k: k.set_robot_controls(None), "a control file path expected"),
     (lambda k: k.get_path(), "no solved path"),
     (lambda k: k.set_obstacle_pos("two_rooms", "0000000"), "7 numbers"),     # 7 characters are no pose
@@ -227,3 +228,9 @@ def test_the_robots_stand_at_the_init_after_queries_and_checks(k):
         assert np.allclose(k.world._row_now(), at_init)
     from fractions import Fraction
     assert k.check_collision([Fraction(1, 5), Fraction(1, 2), 0.25])[0]     # any real numbers
+
+
+def test_rrt_restarts_can_be_turned_off(k):
+    k.set_planner("omplRRT")
+    assert k.solve(seed=3, restarts=False) and "trees" not in k.outcome.result.stats
+    assert k.solve(seed=3) and k.outcome.result.stats["trees"] >= 1
