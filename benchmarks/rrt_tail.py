@@ -127,6 +127,7 @@ def main(argv: list[str] | None = None) -> int:
     missed = [r for r in rows if not r["solved"]]
     quick = [r["states"] for r in within]
     tenfold = sum(1 for r in later if r["time"] <= 10 * FILE_LIMIT)
+    from kauthpy.motion.restarts import GROWTH, UNIT
     rs_solved = [r for r in restarted if r["solved"]]
     rs_missed = [r["seed"] for r in restarted if not r["solved"]]
     first_half = [r for r in rs_solved if r["seed"] < 20]
@@ -154,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
         f"here within 10 s: {tenfold} more of {n}. The misses are the search's, not the collision checker's, "
         "so one tree cannot make the UR5 20/20.", "",
         "Restarts (kauthpy/motion/restarts.py: round k starts tree k and runs every tree j <= k to "
-        "2000 x 2^(k-j) iterations; trees are resumed, the first to the goal wins):", "",
+        f"{UNIT} x {GROWTH:g}^(k-j) iterations; trees are resumed, the first to the goal wins):", "",
         f"* solved within the file's 1 s: **{len(rs_solved)} of {len(restarted)}** (seeds 0-19: "
         f"{len(first_half)} of {min(20, len(restarted))})"
         + (f"; solve time median {statistics.median(rs_times):.3f} s, max {rs_times[-1]:.3f} s" if rs_times else "")

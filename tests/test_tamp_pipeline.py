@@ -309,3 +309,21 @@ def test_is_valid_with_a_vector_of_the_wrong_length_is_an_error(service):
         service.is_valid([0.1] * 99)
     assert service.is_valid([0.5, 0.15, 0.0]) in (True, False)
     assert service.is_valid([0.5, 1.5, 0.0]) is False                # outside [0, 1]: just not valid
+
+
+@pytest.mark.parametrize("restarts", [True, False])
+def test_service_queries_follow_the_restarts_flag(monkeypatch, restarts):
+    """omplRRT's restarts reach every motion query of a TAMP run (kauthpy solve --no-restarts turns them off)."""
+    from kauthpy.motion import restarts as schedule
+
+    monkeypatch.setattr(schedule, "UNIT", 2)          # a second tree after two iterations of the first
+    problem = load_problem(BLOCK / "block.xml")
+    s = KauthpyMotionService(problem, seed=1, planner="omplRRT", params={"Range": "0.01"}, restarts=restarts)
+    try:
+        s.set_control_file(BLOCK / "controls" / "base.cntr")
+        s.begin_step(WorldState({}, {}, (0.5, 0.15, 0.0), str(BLOCK / "controls" / "base.cntr")))
+        m = s.plan((0.5, 0.5, 1.0), control_file=BLOCK / "controls" / "arm_A.cntr", init_controls=(0, 0, 1))
+        assert m.solved
+        assert (s.calls[-1].trees > 1) == restarts
+    finally:
+        s.close()

@@ -38,6 +38,13 @@ def print_json(args, data) -> None:
     args.json_printed = True
 
 
+def add_restarts(p: argparse.ArgumentParser, more: str = "") -> None:
+    """Add --no-restarts (args.restarts False): omplRRT grows one tree, as Kautham's."""
+    p.add_argument("--no-restarts", dest="restarts", action="store_false",
+                   help="omplRRT grows one tree only, as Kautham's (default: new trees beside one that has not "
+                        "reached the goal, on a schedule of iterations" + more + ")")
+
+
 def add_json(p: argparse.ArgumentParser) -> None:
     """--json: print the result as JSON."""
     p.add_argument("--json", action="store_true", help="print the result as JSON")

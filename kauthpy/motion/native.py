@@ -40,8 +40,7 @@ from kauthpy.model.controls import ControlSet, base_pose
 from kauthpy.motion.problem import MotionProblem
 from kauthpy.motion.projection import CoordinateProjection
 from kauthpy.motion.registry import PlannerEntry, apply_parameters, ompl_refusal, state_count
-from kauthpy.motion.restarts import PLANNERS as RESTARTING
-from kauthpy.motion.restarts import Trees, solve_restarting, tree_states
+from kauthpy.motion.restarts import Trees, applies, grow, result_stats, tree_states
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
 from kauthpy.motion.space import DBL_EPS, CheckCounter, Layout, MotionChecker, _capsule
 
@@ -549,7 +548,7 @@ class NativeOutcome:
     table: bool = False          # did a slice table decide the states (TableMotionValidator)
     finer: bool = False          # edges counted finer than the planner's resolution (a short leaf)
     cell_size: float | None = None   # the projection's cell size (KPIECE family)
-    trees: Trees | None = None       # the restarting solve's trees (restarts.py), None without restarts
+    restarts: dict | None = None     # the result's restart entries (restarts.result_stats)
 
 
 class ReducedProjection(CoordinateProjection):
@@ -606,14 +605,13 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
     keep: list = []
     planner = _build(entry, si, rsp, p, layout, keep)
     ss.setPlanner(planner)
-    trees = None
+    trees = Trees([planner]) if applies(entry.name, restarts) else None
     try:
         try:
             ss.setup()
             counter.calls = 0
-            if restarts and entry.name in RESTARTING:
-                trees = solve_restarting(planner, lambda: _build(entry, si, rsp, p, layout, keep),
-                                         ss.getProblemDefinition(), limit)
+            if trees is not None:
+                grow(trees, lambda: _build(entry, si, rsp, p, layout, keep), ss.getProblemDefinition(), limit)
                 ps = trees.status
             else:
                 ps = ss.solve(limit)
@@ -634,7 +632,7 @@ def run_native(entry: PlannerEntry, red: Reduction, p: dict, limit: float, probl
             diff = float(ss.getProblemDefinition().getSolutionDifference())
         cell = float(planner.getProjectionEvaluator().getCellSizes()[0]) if keep else None
         return NativeOutcome(name, solve_time, path, exact, diff, n, table is not None, rsp.finer, cell,
-                             trees)
+                             result_stats(trees, entry.name))
     finally:
         ss.clear()
         for extra in (trees.planners[1:] if trees is not None else ()):

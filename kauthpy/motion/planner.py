@@ -26,8 +26,7 @@ from kauthpy.motion.projection import LOCKED_WIDTH
 from kauthpy.motion.pyplanner import PlanningContext, PyPlanner
 from kauthpy.motion.registry import PlannerEntry, available, cpp_twin, get_planner, ompl_refusal, state_count
 from kauthpy.motion.rrt import MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION
-from kauthpy.motion.restarts import PLANNERS as RESTARTING
-from kauthpy.motion.restarts import solve_restarting, tree_states
+from kauthpy.motion.restarts import Trees, applies, grow, result_stats, tree_states
 from kauthpy.motion.result import MotionResult, MotionStatus
 from kauthpy.motion.simplify import simplify_path
 from kauthpy.motion.samplers import (SAMPLER_NAMES, ControlMap, StateSampler, UniformStream, ValidSampler,
@@ -251,7 +250,7 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
     # the reduced-space run needs this full-space setup only for simplification (its PathSimplifier)
     planner_obj = entry.build(ctx, osp.si, p) if reduction is None else og.RRTConnect(osp.si)
     ss.setPlanner(planner_obj)
-    trees = None
+    trees = Trees([planner_obj]) if reduction is None and applies(entry.name, restarts) else None
     try:
         try:
             ss.setup()
@@ -262,9 +261,8 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
                            restarts)
         counter.calls = 0
         try:
-            if restarts and entry.name in RESTARTING:
-                trees = solve_restarting(planner_obj, lambda: entry.build(ctx, osp.si, p),
-                                         ss.getProblemDefinition(), limit)
+            if trees is not None:
+                grow(trees, lambda: entry.build(ctx, osp.si, p), ss.getProblemDefinition(), limit)
                 ps = trees.status
             else:
                 ps = ss.solve(limit)
@@ -279,11 +277,11 @@ def _run(problem, entry: PlannerEntry, p, limit, layout, osp, counter, checker, 
         if isinstance(planner_obj, PyPlanner):
             outs = [t.outcome for t in (trees.planners if trees else [planner_obj])]
             num_states = sum(o.num_states for o in outs if o)
-            stats.update(outs[-1].stats if outs[-1] else {})
+            last = outs[trees.winner if trees and trees.winner is not None else -1]
+            stats.update(last.stats if last else {})
         else:
             num_states = state_count(entry, ss, osp.si) if trees is None else tree_states(trees, osp.si)
-        if trees is not None:
-            stats.update(trees.stats())
+        stats.update(result_stats(trees, entry.name))
         dim = layout.dim
         result = dict(status=status, solve_time=solve_time, num_states=num_states, collision_checks=checks,
                       notes=tuple(notes), stats=stats, **{**common, "params": eff})
@@ -359,7 +357,7 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
     if "Cell Size" in eff and out.cell_size is not None:
         eff["Cell Size"] = out.cell_size
     stats = {"reduced_dimension": reduction.dim, "slice_table": out.table,
-             **(out.trees.stats() if out.trees is not None else {})}
+             **(out.restarts or {})}
     result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
                   notes=tuple(notes), stats=stats, **{**common, "params": eff})
     dim = layout.dim

@@ -8,8 +8,10 @@ edge tried), not seconds or collision checks, so a seed repeats exactly at any s
 resolution: round k starts tree k and lets every tree j <= k, oldest first, run until it has made
 UNIT * GROWTH ** (k - j) iterations.  Trees are kept and resumed (OMPL's planners go on from their
 data structure), so a tree that needs N iterations is not thrown away: the younger trees beside it
-cost fewer than N / (GROWTH - 1).  The first tree to reach the goal wins; the time limit is the
-whole run's.  Only omplRRT restarts: no other planner of the corpus has runs this long-tailed
+cost fewer than N / (GROWTH - 1) iterations (exactly so for OMPL's C++ trees, each with its own
+random stream; kauthpy's Python trees share the query's stream, so a resumed tree grows on other
+numbers than it would have alone).  The first tree to reach the goal wins; the time limit is the
+whole run's; when none does, the best approximate path of any tree is kept.  Only omplRRT restarts: no other planner of the corpus has runs this long-tailed
 (docs/benchmarks.md, "UR5 RRT: the seeds that miss").
 """
 
@@ -21,74 +23,97 @@ from dataclasses import dataclass, field
 
 from ompl import base as ob
 
-UNIT = 2000          # steps (iterations) of the first tree's first round
+UNIT = 2000          # iterations of the first tree's first round
 GROWTH = 2           # each older tree's budget over the next younger one's
 PLANNERS = frozenset({"omplRRT"})
 
 
+def applies(planner: str, restarts: bool) -> bool:
+    """Whether a solve of this Kautham planner restarts (restarts asked for, and a planner that does)."""
+    return bool(restarts) and planner in PLANNERS
+
+
 @dataclass
 class Trees:
-    """What a restarting solve did: its status, time, and the trees it grew."""
+    """A restarting solve: its trees, what each ran, its status and time (filled by grow)."""
 
-    status: object                   # the last ob.PlannerStatus
-    solve_time: float
-    planners: list = field(default_factory=list)
+    planners: list                   # the first tree's planner, then the ones grow() made
     steps: list[int] = field(default_factory=list)    # iterations each tree ran
-    winner: int | None = None        # the tree that reached the goal
+    status: object = None            # ob.PlannerStatus of the whole solve
+    solve_time: float = 0.0
+    winner: int | None = None        # the tree that reached the goal (0-based)
 
     def stats(self) -> dict:
         """The MotionResult stats entries of this solve."""
-        return {"trees": len(self.planners), "tree_steps": list(self.steps), "winning_tree": self.winner}
+        return {"restarts": True, "trees": len(self.planners), "tree_steps": list(self.steps),
+                "winning_tree": self.winner}
 
 
-def _exact(status) -> bool:
-    return status.getStatus() == ob.PlannerStatus.EXACT_SOLUTION
+def grow(trees: Trees, make: Callable[[], object], pdef, limit: float) -> None:
+    """Run trees.planners[0] and new planners from `make` on the round schedule, within limit seconds.
 
-
-def solve_restarting(first, make: Callable[[], object], pdef, limit: float) -> Trees:
-    """Solve with `first` and new planners from `make` on the round schedule, within limit seconds."""
+    Every planner made is in trees.planners as soon as it exists, so the caller can release them
+    whatever happens."""
     t0 = time.perf_counter()
     deadline = t0 + limit
-    out = Trees(status=None, solve_time=0.0, planners=[first], steps=[0])
+    trees.steps = [0] * len(trees.planners)
     rnd = 0
-    while True:
-        for j in range(rnd + 1):
-            if j == len(out.planners):          # this round's new tree, started at its turn
-                planner = make()
-                planner.setProblemDefinition(pdef)
-                planner.setup()
-                out.planners.append(planner)
-                out.steps.append(0)
-            budget = UNIT * GROWTH ** (rnd - j)
-            if out.steps[j] >= budget:
-                continue
-            remaining = deadline - time.perf_counter()
-            steps = [out.steps[j]]
-            if remaining > 0:
-                def stop(steps=steps, budget=budget):
-                    if steps[0] >= budget:
-                        return True
-                    steps[0] += 1           # OMPL's RRT asks once an iteration
-                    return False
-                ptc = ob.plannerOrTerminationCondition(
-                    ob.timedPlannerTerminationCondition(remaining), ob.PlannerTerminationCondition(stop))
-                out.status = out.planners[j].solve(ptc)
-            moved = steps[0] > out.steps[j]
-            out.steps[j] = steps[0]
-            if out.status is not None and _exact(out.status):
-                out.winner = j
-            if out.winner is not None or time.perf_counter() >= deadline or not moved:
-                out.solve_time = time.perf_counter() - t0
-                return out
-            pdef.clearSolutionPaths()       # the slice's approximate path; the last slice's stays
-        rnd += 1
+    try:
+        while trees.winner is None and time.perf_counter() < deadline:
+            for j in range(rnd + 1):
+                if j == len(trees.planners):          # this round's new tree, started at its turn
+                    planner = make()
+                    trees.planners.append(planner)
+                    trees.steps.append(0)
+                    planner.setProblemDefinition(pdef)
+                    planner.setup()
+                remaining = deadline - time.perf_counter()
+                if remaining <= 0:
+                    break
+                if not _slice(trees, j, UNIT * GROWTH ** (rnd - j), remaining):
+                    return
+                if trees.winner is not None:
+                    break
+            rnd += 1
+    finally:
+        trees.solve_time = time.perf_counter() - t0
+        if trees.winner is None:    # every slice's approximate path stays in pdef, which keeps the best first
+            trees.status = ob.PlannerStatus(ob.PlannerStatus.APPROXIMATE_SOLUTION if pdef.hasSolution()
+                                            else ob.PlannerStatus.TIMEOUT)
+
+
+def _slice(trees: Trees, j: int, budget: int, remaining: float) -> bool:
+    """Run tree j up to `budget` iterations in all, or the time left; False if it could not go on."""
+    steps = [trees.steps[j]]
+
+    def stop() -> bool:
+        if steps[0] >= budget:
+            return True
+        steps[0] += 1           # OMPL's RRT asks once an iteration
+        return False
+
+    ptc = ob.plannerOrTerminationCondition(ob.timedPlannerTerminationCondition(remaining),
+                                           ob.PlannerTerminationCondition(stop))
+    status = trees.planners[j].solve(ptc)
+    moved = steps[0] > trees.steps[j]
+    trees.steps[j] = steps[0]
+    if status.getStatus() == ob.PlannerStatus.EXACT_SOLUTION:
+        trees.winner, trees.status = j, status
+    return moved
 
 
 def tree_states(trees: Trees, si) -> int:
-    """The states all the trees hold."""
+    """The states all the trees hold (OMPL's C++ planners)."""
     total = 0
     for planner in trees.planners:
         pd = ob.PlannerData(si)
         planner.getPlannerData(pd)
         total += int(pd.numVertices())
     return total
+
+
+def result_stats(trees: Trees | None, planner: str) -> dict:
+    """A result's restart entries: the trees' stats, {'restarts': False} for a one-tree omplRRT, else none."""
+    if trees is not None:
+        return trees.stats()
+    return {"restarts": False} if planner in PLANNERS else {}

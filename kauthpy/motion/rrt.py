@@ -29,6 +29,11 @@ class RRT(PyPlanner):
         self.goal_bias = goal_bias
         self.grown = None       # (tree, parents, [closest node, its distance to the goal]) once planning began
 
+    def clear(self) -> None:
+        """Forget the tree, as OMPL's clear() does."""
+        self.grown = None
+        super().clear()
+
     def plan(self, ptc) -> PlanOutcome:
         """Grow the tree until ptc() or the goal; a later call goes on with the same tree, as OMPL's."""
         ctx = self.ctx

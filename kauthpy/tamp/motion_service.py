@@ -208,6 +208,7 @@ class CallRecord:
     solve_time: float = 0.0         # the planner's solve call
     simplify_time: float = 0.0      # path simplification
     checks: int = 0                 # collision checks of the planner
+    trees: int = 1                  # trees the planner grew (omplRRT's restarts)
 
 
 @dataclass
@@ -223,7 +224,7 @@ class KauthpyMotionService:
     def __init__(self, problem: Problem, *, seed: int | None = None, planner: str | None = None,
                  params: Mapping[str, str] | None = None, time_limit: float | None = None,
                  resolution: str = "default", pool: WorldPool | None = None, retries: int = 2,
-                 timeout_retries: int = 1):
+                 timeout_retries: int = 1, restarts: bool = True):
         self.problem = problem
         self.seed = int(np.random.SeedSequence().generate_state(1)[0] & 0x7FFFFFFF) if seed is None else int(seed)
         if self.seed < 0:
@@ -233,6 +234,7 @@ class KauthpyMotionService:
         self.time_limit = time_limit
         self.deadline: float | None = None      # perf_counter time no query may plan past (a run's budget)
         self.resolution = resolution
+        self.restarts = restarts                # omplRRT's restarts (motion/restarts.py)
         self.retries = retries                  # a path that fails the independent re-validation: plan again
         self.timeout_retries = timeout_retries  # no exact solution in time: plan again (another seed)
         self.pool = pool or WorldPool(problem)
@@ -450,7 +452,7 @@ class KauthpyMotionService:
                 outcome = plan(self.problem, planner=self.planner, params=self.params or None,
                                time_limit=time_limit if time_limit is not None else self.time_limit, seed=seed,
                                resolution=self.resolution, world=world, init_controls=init, goal_controls=goal,
-                               time_cap=cap)
+                               time_cap=cap, restarts=self.restarts)
             except QueryError as exc:
                 return self._fail(cf, seed, t0, exc.message)
             r = outcome.result
@@ -460,7 +462,7 @@ class KauthpyMotionService:
             why = (f"the path failed re-validation at {len(outcome.failures)} place(s)" if outcome.failures
                    else f"no exact solution ({r.status.value}, {r.solve_time:.2f} s)")
             self.calls.append(CallRecord(cf, False, elapsed, seed, why, r.num_states, r.solve_time,
-                                         r.simplify_time, r.collision_checks))
+                                         r.simplify_time, r.collision_checks, r.stats.get("trees", 1)))
             failures += 1
             if failures > (self.retries if outcome.failures else self.timeout_retries):
                 return Motion(np.zeros((0, 0)), False, why + (f" ({failures} tries)" if failures > 1 else ""),
@@ -470,7 +472,7 @@ class KauthpyMotionService:
             stage(world, self.problem, flags, init_row, poses, carried)
         path = np.asarray(r.path, dtype=float)
         self.calls.append(CallRecord(cf, True, elapsed, seed, "", r.num_states, r.solve_time, r.simplify_time,
-                                     r.collision_checks))
+                                     r.collision_checks, r.stats.get("trees", 1)))
         end = path[-1]
         self._goals[tuple(float(v) for v in end)] = (tuple(float(v) for v in goal), cf)
         self.edge_resolutions[tuple(float(v) for v in end)] = dict(r.edge_resolution)

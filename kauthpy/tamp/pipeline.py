@@ -251,7 +251,8 @@ SHOWN_INFEASIBLE = 3     # infeasible actions a failure message names (the resul
 
 class _Pipeline:
     def __init__(self, setup: _Setup, *, planner, seed, time_budget, replan_budget, time_limit, resolution,
-                 on_event: Callable[[str], None] | None, allow_jumps: bool = False, params=None):
+                 on_event: Callable[[str], None] | None, allow_jumps: bool = False, params=None,
+                 restarts: bool = True):
         self.s = setup
         self.planner = planner
         self.time_budget = time_budget
@@ -265,7 +266,7 @@ class _Pipeline:
 
             resolve_params(setup.kproblem.planner.name, params, strict=True)    # a wrong key is bad input
         self.service = KauthpyMotionService(setup.kproblem, seed=seed, time_limit=time_limit,
-                                            resolution=resolution, params=params)
+                                            resolution=resolution, params=params, restarts=restarts)
         self.result = TampResult(str(setup.config.file), self.service.seed)
         self.forbidden: list[GroundAction] = []
         self.t0 = time.perf_counter()
@@ -742,7 +743,7 @@ def solve_tamp(tampconfig_path: str | Path, *, planner: str | None = None, seed:
                actions_dirs: Sequence[str | Path] = (), time_budget: float | None = 600.0, replan_budget: int = 20,
                time_limit: float | None = None, models: tuple = (), resolution: str = "default",
                allow_jumps: bool = False, params: dict | None = None,
-               on_event: Callable[[str], None] | None = None) -> TampResult:
+               on_event: Callable[[str], None] | None = None, restarts: bool = True) -> TampResult:
     """Plan a tampconfig's task and refine it into motions (see the module docstring).
 
     planner: the task planner (None: the first installed one that fits); seed: makes the run repeat
@@ -751,7 +752,8 @@ def solve_tamp(tampconfig_path: str | Path, *, planner: str | None = None, seed:
     query (None: the problem file's _Max Planning Time); allow_jumps: accept a segment that starts away
     from where the robot is while it holds an object (ktmpb does; the object is then left where it stands
     in a replay), else that alternative fails; params: motion-planner parameter overrides (Kautham
-    keys, e.g. {"_Simplify Solution": "1"}) on top of the problem file's. Bad input raises a
+    keys, e.g. {"_Simplify Solution": "1"}) on top of the problem file's; restarts False: an omplRRT
+    problem grows one tree per query, as Kautham's (motion/restarts.py). Bad input raises a
     KauthpyError; an unsolvable
     first task raises UnsolvableTaskError; a search that runs out of budgets returns solved=False.
     """
@@ -759,7 +761,7 @@ def solve_tamp(tampconfig_path: str | Path, *, planner: str | None = None, seed:
     setup = load_setup(tampconfig_path, actions_dirs, models)
     pipe = _Pipeline(setup, planner=planner, seed=seed, time_budget=time_budget, replan_budget=replan_budget,
                      time_limit=time_limit, resolution=resolution, on_event=on_event, allow_jumps=allow_jumps,
-                     params=params)
+                     params=params, restarts=restarts)
     pipe.t0 = t0
     try:
         return pipe.run()

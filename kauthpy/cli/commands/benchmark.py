@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ...errors import KauthpyError
 from ...formats.benchmark_xml import MAX_RUNS
-from ..options import add_models, add_seed, check_seconds, integer, number
+from ..options import add_models, add_restarts, add_seed, check_seconds, integer, number
 from ..signals import stopped
 
 
@@ -34,9 +34,7 @@ def add_arguments(p) -> None:
                    help="override every experiment's maxTime")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
-    p.add_argument("--no-restarts", dest="restarts", action="store_false",
-                   help="omplRRT grows one tree only, as Kautham's (default: kauthpy's restarts; its "
-                   "configurations record 'restarts = 1' or '0')")
+    add_restarts(p, "; an omplRRT configuration records 'restarts = 1' or '0'")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_models(p)
 

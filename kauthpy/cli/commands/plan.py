@@ -5,8 +5,8 @@ from __future__ import annotations
 import sys
 
 from ...errors import KauthpyError, NoSolutionError
-from ..options import (add_json, add_models, add_seed, check_seconds, not_an_input, number, output_file,
-                       parse_params, picture_file, print_json)
+from ..options import (add_json, add_models, add_restarts, add_seed, check_seconds, not_an_input, number,
+                       output_file, parse_params, picture_file, print_json)
 
 
 def add_arguments(p) -> None:
@@ -23,9 +23,7 @@ def add_arguments(p) -> None:
                    help="planning time limit (default: the file's _Max Planning Time)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
-    p.add_argument("--no-restarts", dest="restarts", action="store_false",
-                   help="omplRRT grows one tree only, as Kautham's (default: new trees beside a tree that has not "
-                   "reached the goal, on a schedule of collision checks)")
+    add_restarts(p)
     p.add_argument("--picture", metavar="PNG",
                    help="also draw the scene and the path (the init and the goal when no path is found) as a PNG")
     add_models(p)

@@ -17,8 +17,8 @@ from pathlib import Path
 
 from ...errors import KauthpyError
 from ...fileio import regular
-from ..options import (add_actions, add_json, add_models, add_seed, check_seconds, integer, not_an_input, number,
-                       output_file, parse_params, print_json)
+from ..options import (add_actions, add_json, add_models, add_restarts, add_seed, check_seconds, integer,
+                       not_an_input, number, output_file, parse_params, print_json)
 
 
 def add_arguments(p) -> None:
@@ -42,6 +42,7 @@ def add_arguments(p) -> None:
                    help="how many times the task planner may be called again (default 20)")
     p.add_argument("--resolution", choices=("default", "kautham"), default="default",
                    help="edge-validation resolution: kauthpy's default or Kautham's own rule")
+    add_restarts(p)
     p.add_argument("--allow-jumps", action="store_true",
                    help="accept a motion that starts away from where the robot is while it holds an object "
                         "(ktmpb does; a replay leaves the object where it stands); by default it fails")
@@ -147,7 +148,7 @@ def run(args) -> int:
         result = solve_tamp(args.tampconfig, planner=args.planner, seed=args.seed,
                             actions_dirs=tuple(args.actions), time_budget=args.budget, replan_budget=args.replans,
                             time_limit=args.time, models=tuple(args.models), resolution=args.resolution,
-                            allow_jumps=args.allow_jumps, params=parse_params(args.param),
+                            allow_jumps=args.allow_jumps, params=parse_params(args.param), restarts=args.restarts,
                             on_event=(lambda m: None) if quiet else (lambda m: print(m, flush=True)))
     written = None
     if result.solved and out is not None:
