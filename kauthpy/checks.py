@@ -10,6 +10,7 @@ is read (replaying it needs its problem: `kauthpy validate`). `check_file` picks
 
 from __future__ import annotations
 
+import hashlib
 import re
 import warnings
 from dataclasses import dataclass, field
@@ -115,11 +116,12 @@ def _visual_meshes(problem, report: CheckReport) -> None:
     cache by its content, so a warm check parses none."""
     from . import __version__
     from .fileio import cache_root, content_digest
-    from .geometry.meshes import load_mesh_parts
+    from .geometry.meshes import load_mesh_parts, parsers
 
     bodies = problem.robots + problem.obstacles
     collision = {g.path for b in bodies for link in b.model.links for g in link.collision if g.path is not None}
     folder = cache_root() / "visual-ok"
+    stamp = hashlib.sha1(f"{__version__}|{parsers()}".encode()).hexdigest()[:8]
     seen = set()
     for body in bodies:
         for link in body.model.links:
@@ -128,7 +130,7 @@ def _visual_meshes(problem, report: CheckReport) -> None:
                     continue
                 seen.add(g.path)
                 try:
-                    mark = folder / f"{__version__}-{content_digest(g.path)}{g.path.suffix.lower()}"
+                    mark = folder / f"{__version__}-{stamp}-{content_digest(g.path)}{g.path.suffix.lower()}"
                 except OSError:
                     continue                    # unreadable: the model loader's own warning names it
                 if mark.is_file():

@@ -355,3 +355,17 @@ def test_a_cache_that_cannot_be_written_still_serves_what_it_holds(tmp_path, mon
         assert shared._hulls.read_only == tmp_path and shared._hulls.dir != tmp_path
         assert [shared.is_valid(r) for r in rows] == want
     assert sorted(p.name for p in tmp_path.iterdir()) == before          # nothing written there
+
+
+def test_cache_entries_follow_the_mesh_parsers(tmp_path, monkeypatch):
+    """Another trimesh or pycollada (an upgrade, a reinstall) reads meshes afresh: the keys name them."""
+    from kauthpy.collision.hulls import HullCache
+    from kauthpy.geometry import meshes
+
+    problem, _, _ = drum_crossed(tmp_path)
+    link = problem.robots[0].model.links[1]
+    before = HullCache(tmp_path / "cache").link_obj(link)
+    assert "trimesh:" in meshes.parsers() and "collada:" in meshes.parsers()
+    monkeypatch.setattr(meshes, "parsers", lambda: "trimesh:another|collada:another")
+    after = HullCache(tmp_path / "cache").link_obj(link)
+    assert after != before and before.is_file() and after.is_file()

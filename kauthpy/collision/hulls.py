@@ -223,8 +223,8 @@ class HullCache:
         """The cache key of a link's geometry; tolerance None: of what depends on the triangles alone
         (not on the decomposition or the simplification), shared by every HullCache setting."""
         pieces = "triangles" if tolerance is None else f"{self.decompose}|{tolerance!r}"
-        h = hashlib.sha1(f"{CACHE_VERSION}|{pieces}|"
-                         f"{getattr(meshes, 'COLLADA_CONVENTION', '')}|{getattr(meshes, 'SEGMENTS', '')}".encode())
+        h = hashlib.sha1(f"{CACHE_VERSION}|{pieces}|{meshes.COLLADA_CONVENTION}|{meshes.SEGMENTS}|"
+                         f"{meshes.parsers()}".encode())
         for g in link.collision:
             h.update(f"|{g.kind}|{g.size!r}|{g.scale!r}|".encode())
             h.update(np.ascontiguousarray(g.origin, dtype=np.float64).tobytes())

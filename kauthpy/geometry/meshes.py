@@ -36,6 +36,25 @@ COLLADA_CONVENTIONS = ("nodes", "assimp", "z_up")
 Part = tuple["trimesh.Trimesh", "tuple | None"]  # (mesh, rgba in [0, 1] or None)
 
 
+@lru_cache(maxsize=1)
+def parsers() -> str:
+    """Which trimesh and pycollada read the meshes, for cache keys: their package files' size and time.
+
+    Found without importing them (a warm cache never does); an upgrade or a reinstall changes it."""
+    import importlib.util
+    import os
+
+    out = []
+    for name in ("trimesh", "collada"):
+        try:
+            spec = importlib.util.find_spec(name)
+            st = os.stat(spec.origin) if spec is not None and spec.origin else None
+        except (ImportError, ValueError, OSError):
+            st = None
+        out.append(f"{name}:{st.st_size}:{st.st_mtime_ns}" if st is not None else f"{name}:-")
+    return "|".join(out)
+
+
 def load_mesh(path, scale=(1.0, 1.0, 1.0), *, collada: str | None = None) -> trimesh.Trimesh:
     """Load a mesh file as one non-empty triangle mesh in the file frame, scaled per axis."""
     path, key = _key(path, collada)
