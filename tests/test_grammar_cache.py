@@ -41,6 +41,14 @@ def test_the_cache_root_follows_kauthpy_cache_then_an_absolute_xdg_cache_home(mo
         assert cache_root() == Path.home() / ".cache" / "kauthpy"
     monkeypatch.setenv("KAUTHPY_CACHE", str(tmp_path / "mine"))
     assert cache_root() == tmp_path / "mine"
+    # a relative one is where the process first asked, whatever folder a plugin changes to later
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    monkeypatch.chdir(tmp_path / "a")
+    monkeypatch.setenv("KAUTHPY_CACHE", f"rel-{tmp_path.name}")
+    assert cache_root() == tmp_path / "a" / f"rel-{tmp_path.name}"
+    monkeypatch.chdir(tmp_path / "b")
+    assert cache_root() == tmp_path / "a" / f"rel-{tmp_path.name}"
 
 
 def test_a_cache_entry_that_is_no_regular_file_is_passed_by(tmp_path, monkeypatch):
