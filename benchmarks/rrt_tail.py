@@ -102,6 +102,8 @@ def plot(rows: list[dict], limit: float, where: Path, restarted: list[dict]) -> 
 
 
 def main(argv: list[str] | None = None) -> int:
+    from kauthpy.motion.restarts import GROWTH, UNIT
+
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", type=int, default=60, help="seeds 0..N-1 (default 60)")
     ap.add_argument("--limit", type=float, default=20.0, help="time limit per seed in seconds (default 20)")
@@ -127,7 +129,6 @@ def main(argv: list[str] | None = None) -> int:
     missed = [r for r in rows if not r["solved"]]
     quick = [r["states"] for r in within]
     tenfold = sum(1 for r in later if r["time"] <= 10 * FILE_LIMIT)
-    from kauthpy.motion.restarts import GROWTH, UNIT
     rs_solved = [r for r in restarted if r["solved"]]
     rs_missed = [r["seed"] for r in restarted if not r["solved"]]
     first_half = [r for r in rs_solved if r["seed"] < 20]

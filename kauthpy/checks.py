@@ -121,7 +121,7 @@ def _visual_meshes(problem, report: CheckReport) -> None:
     bodies = problem.robots + problem.obstacles
     collision = {g.path for b in bodies for link in b.model.links for g in link.collision if g.path is not None}
     folder = cache_root() / "visual-ok"
-    stamp = hashlib.sha1(f"{__version__}|{parsers()}".encode()).hexdigest()[:8]
+    stamp = hashlib.sha1(parsers().encode()).hexdigest()[:8]
     seen = set()
     for body in bodies:
         for link in body.model.links:

@@ -21,21 +21,25 @@ from pathlib import Path
 from .errors import KauthpyError, OverwriteError, WriteError  # noqa: F401 (re-exported)
 
 
-_PINNED: dict[str, Path] = {}      # a relative $KAUTHPY_CACHE, made absolute where it was first read
-
-
 def cache_root() -> Path:
     """kauthpy's cache folder: $KAUTHPY_CACHE, else $XDG_CACHE_HOME/kauthpy (only an absolute value
-    counts, as the XDG rule says), else ~/.cache/kauthpy. Not created here.  A relative
-    $KAUTHPY_CACHE is taken from the folder the process was in when it first asked (a plugin that
-    changes the working folder does not move the cache)."""
+    counts, as the XDG rule says), else ~/.cache/kauthpy. Not created here."""
     root = os.environ.get("KAUTHPY_CACHE")
     if root:
-        if root not in _PINNED:
-            _PINNED[root] = Path(os.path.abspath(root))
-        return _PINNED[root]
+        return Path(root)
     xdg = os.environ.get("XDG_CACHE_HOME", "")
     return (Path(xdg) if os.path.isabs(xdg) else Path.home() / ".cache") / "kauthpy"
+
+
+def pin_cache_root() -> None:
+    """Make a relative $KAUTHPY_CACHE absolute from the working folder now (a command's start), for
+    this process and its children: a plugin that changes folder then does not move the cache."""
+    root = os.environ.get("KAUTHPY_CACHE")
+    if root and not os.path.isabs(root):
+        try:
+            os.environ["KAUTHPY_CACHE"] = os.path.abspath(root)
+        except OSError:         # the working folder is gone: left relative, as the user gave it
+            pass
 
 
 MISSING = "missing"

@@ -1,5 +1,7 @@
 """The cached Lark parsers: built once, reused, and rebuilt when the cache file is damaged."""
 
+import os
+
 from kauthpy.formats import grammar
 
 GRAMMAR = r"""
@@ -41,14 +43,23 @@ def test_the_cache_root_follows_kauthpy_cache_then_an_absolute_xdg_cache_home(mo
         assert cache_root() == Path.home() / ".cache" / "kauthpy"
     monkeypatch.setenv("KAUTHPY_CACHE", str(tmp_path / "mine"))
     assert cache_root() == tmp_path / "mine"
-    # a relative one is where the process first asked, whatever folder a plugin changes to later
+    # a command pins a relative one where it started, for itself and its children, whatever folder a
+    # plugin changes to later; a working folder that is gone leaves it as given
+    from kauthpy.fileio import pin_cache_root
+
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
     monkeypatch.chdir(tmp_path / "a")
-    monkeypatch.setenv("KAUTHPY_CACHE", f"rel-{tmp_path.name}")
-    assert cache_root() == tmp_path / "a" / f"rel-{tmp_path.name}"
+    monkeypatch.setenv("KAUTHPY_CACHE", "rel")
+    pin_cache_root()
     monkeypatch.chdir(tmp_path / "b")
-    assert cache_root() == tmp_path / "a" / f"rel-{tmp_path.name}"
+    assert cache_root() == tmp_path / "a" / "rel" and os.environ["KAUTHPY_CACHE"] == str(tmp_path / "a" / "rel")
+    (tmp_path / "gone").mkdir()
+    monkeypatch.chdir(tmp_path / "gone")
+    (tmp_path / "gone").rmdir()
+    monkeypatch.setenv("KAUTHPY_CACHE", "rel")
+    pin_cache_root()
+    assert cache_root() == Path("rel")
 
 
 def test_a_cache_entry_that_is_no_regular_file_is_passed_by(tmp_path, monkeypatch):

@@ -9,6 +9,7 @@ import sys
 import numpy as np
 import pytest
 
+from kauthpy.errors import PlannerError
 from kauthpy.motion import restarts
 from kauthpy.motion.planner import solve
 from kauthpy.motion.restarts import GROWTH, UNIT
@@ -54,7 +55,12 @@ def test_python_trees_follow_the_schedule_and_keep_the_best_approximation(monkey
 
 def test_a_limit_too_short_for_one_iteration_is_a_timeout():
     r = solve(point2d(SEALED), "omplRRT", {"Range": 0.05, "_Max Planning Time": 1e-7}, seed=3)
-    assert r.status in (MotionStatus.TIMEOUT, MotionStatus.APPROXIMATE) and not r.solved
+    assert r.status is MotionStatus.TIMEOUT and r.stats["tree_steps"] == [0] and r.stats["trees"] == 1
+
+
+def test_restarts_must_be_a_bool():
+    with pytest.raises(PlannerError, match="restarts must be True or False"):
+        solve(point2d(SEALED), "omplRRT", {"_Max Planning Time": 0.1}, seed=3, restarts="no")
 
 
 def test_one_tree_without_restarts():

@@ -233,4 +233,4 @@ def test_the_robots_stand_at_the_init_after_queries_and_checks(k):
 def test_rrt_restarts_can_be_turned_off(k):
     k.set_planner("omplRRT")
     assert k.solve(seed=3, restarts=False) and "trees" not in k.outcome.result.stats
-    assert k.solve(seed=3) and k.outcome.result.stats["trees"] >= 1
+    assert k.solve(seed=3) and k.outcome.result.stats["restarts"] is True

@@ -126,9 +126,10 @@ def _sweep_points(entry: ProblemEntry) -> list[tuple[tuple[str, str, str], ...]]
     return list(itertools.product(*axes)) if axes else [()]
 
 
-def _configs(exp: ExperimentSpec, file: str, notes: list[str]) -> list[PlannerConfig]:
+def _configs(exp: ExperimentSpec, file: str, notes: list[str], restarts: bool) -> list[PlannerConfig]:
     from ..motion.params import MIN_RANGE, KauthpyWarning, param_specs, resolve_params
     from ..motion.registry import get_planner
+    from ..motion.restarts import applies
 
     out: list[PlannerConfig] = []
     labels: dict[str, int] = {}
@@ -180,6 +181,8 @@ def _configs(exp: ExperimentSpec, file: str, notes: list[str]) -> list[PlannerCo
                     notes.append(msg)
             settings = (f"planner = {pname}", f"planner file = {entry.written}") + tuple(
                 f"{k} = {value_text(v)}" for k, v in eff.items())
+            if applies(pname, True):                            # omplRRT: say whether it restarts
+                settings += (f"restarts = {int(restarts)}",)
             out.append(PlannerConfig(label, "geometric_" + label, pname, entry.file, overrides,
                                      settings, entry.line))
     return out
@@ -191,8 +194,6 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
     """Plan a benchmark file (or parsed spec): configurations, log names and the digest."""
     if resolution not in ("default", "kautham"):
         raise KauthpyError(f"resolution must be 'default' or 'kautham', found {resolution!r}")
-    from ..motion.restarts import PLANNERS as RESTARTING
-
     if not isinstance(spec, BenchmarkSpec):
         spec = parse_benchmark(spec)
     file = str(spec.file)
@@ -203,8 +204,7 @@ def plan_benchmark(spec: BenchmarkSpec | str | Path, *, models: tuple[str, ...] 
             e = dataclasses.replace(e, max_time=float(max_time) if max_time is not None else e.max_time,
                                     run_count=int(run_count) if run_count is not None else e.run_count)
         notes: list[str] = []
-        configs = [dataclasses.replace(c, settings=(*c.settings, f"restarts = {int(restarts)}"))
-                   if c.planner in RESTARTING else c for c in _configs(e, file, notes)]
+        configs = _configs(e, file, notes, bool(restarts))
         scene = parse_problem(e.problems[0].file)
         for entry in e.problems[1:]:
             if _scene_key(parse_problem(entry.file)) != _scene_key(scene):

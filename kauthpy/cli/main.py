@@ -14,6 +14,7 @@ import warnings
 
 from .. import __version__
 from ..errors import KauthpyError
+from ..fileio import pin_cache_root
 from . import commands
 from .signals import catch_termination, interrupted, reset, stopped
 
@@ -127,6 +128,7 @@ def _json_error(args, code: int, message: str, file, line, element) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 no solution / check failed, 2 bad input)."""
     reset()
+    pin_cache_root()
     for name in ("stdout", "stderr"):
         if getattr(sys, name) is None:             # started with it closed (`>&-`): its text goes nowhere
             setattr(sys, name, open(os.devnull, "w"))

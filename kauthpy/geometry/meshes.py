@@ -38,7 +38,7 @@ Part = tuple["trimesh.Trimesh", "tuple | None"]  # (mesh, rgba in [0, 1] or None
 
 @lru_cache(maxsize=1)
 def parsers() -> str:
-    """Which trimesh and pycollada read the meshes, for cache keys: their package files' size and time.
+    """Which trimesh and pycollada read the meshes, for cache keys: their package files' path, size and time.
 
     Found without importing them (a warm cache never does); an upgrade or a reinstall changes it."""
     import importlib.util
@@ -51,7 +51,7 @@ def parsers() -> str:
             st = os.stat(spec.origin) if spec is not None and spec.origin else None
         except (ImportError, ValueError, OSError):
             st = None
-        out.append(f"{name}:{st.st_size}:{st.st_mtime_ns}" if st is not None else f"{name}:-")
+        out.append(f"{name}:{spec.origin}:{st.st_size}:{st.st_mtime_ns}" if st is not None else f"{name}:-")
     return "|".join(out)
 
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from ompl import base as ob
@@ -548,7 +548,7 @@ class NativeOutcome:
     table: bool = False          # did a slice table decide the states (TableMotionValidator)
     finer: bool = False          # edges counted finer than the planner's resolution (a short leaf)
     cell_size: float | None = None   # the projection's cell size (KPIECE family)
-    restarts: dict | None = None     # the result's restart entries (restarts.result_stats)
+    restarts: dict = field(default_factory=dict)    # the result's restart entries (restarts.result_stats)
 
 
 class ReducedProjection(CoordinateProjection):

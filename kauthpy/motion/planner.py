@@ -139,6 +139,8 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
     parameter one control of its own, e.g. a free-flying body with a free rotation), and kauthpy's
     Python planner otherwise; "python" always runs the Python planner; "native" refuses
     (PlannerError) a problem or planner with neither.  MotionResult.backend says which ran.
+    restarts: omplRRT grows new trees beside one that has not reached the goal (motion/restarts.py);
+    False grows one tree, as Kautham's.
     """
     entry = get_planner(planner)
     p = resolve_params(planner, params, strict=strict_params, stacklevel=3)
@@ -153,6 +155,8 @@ def solve(problem: MotionProblem, planner: str, params: Mapping[str, float | str
         raise PlannerError(f"box_sampling must be 'refuse' or 'allow', got {box_sampling!r}")
     if backend not in BACKENDS:
         raise PlannerError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if not isinstance(restarts, (bool, np.bool_)):
+        raise PlannerError(f"restarts must be True or False, got {restarts!r}")
     notes: list[str] = []
     if p["_Incremental (0/1)"] == 1:
         notes.append("_Incremental (0/1) = 1 ignored: kauthpy solves every query from scratch")
@@ -357,7 +361,7 @@ def _native(problem, entry, p, limit, layout, osp, counter, checker, ss, reducti
     if "Cell Size" in eff and out.cell_size is not None:
         eff["Cell Size"] = out.cell_size
     stats = {"reduced_dimension": reduction.dim, "slice_table": out.table,
-             **(out.restarts or {})}
+             **out.restarts}
     result = dict(status=status, solve_time=out.solve_time, num_states=out.num_states, collision_checks=checks,
                   notes=tuple(notes), stats=stats, **{**common, "params": eff})
     dim = layout.dim

@@ -11,8 +11,9 @@ data structure), so a tree that needs N iterations is not thrown away: the young
 cost fewer than N / (GROWTH - 1) iterations (exactly so for OMPL's C++ trees, each with its own
 random stream; kauthpy's Python trees share the query's stream, so a resumed tree grows on other
 numbers than it would have alone).  The first tree to reach the goal wins; the time limit is the
-whole run's; when none does, the best approximate path of any tree is kept.  Only omplRRT restarts: no other planner of the corpus has runs this long-tailed
-(docs/benchmarks.md, "UR5 RRT: the seeds that miss").
+whole run's; when none does, the best approximate path of any tree is kept.  Only omplRRT
+restarts: no other planner of the corpus has runs this long-tailed (docs/benchmarks.md, "UR5 RRT:
+the seeds that miss").
 """
 
 from __future__ import annotations
@@ -61,15 +62,15 @@ def grow(trees: Trees, make: Callable[[], object], pdef, limit: float) -> None:
     try:
         while trees.winner is None and time.perf_counter() < deadline:
             for j in range(rnd + 1):
-                if j == len(trees.planners):          # this round's new tree, started at its turn
+                if time.perf_counter() >= deadline:
+                    break
+                if j == len(trees.planners):          # this round's new tree, made only when it runs
                     planner = make()
                     trees.planners.append(planner)
                     trees.steps.append(0)
                     planner.setProblemDefinition(pdef)
                     planner.setup()
-                remaining = deadline - time.perf_counter()
-                if remaining <= 0:
-                    break
+                remaining = max(deadline - time.perf_counter(), 1e-6)
                 if not _slice(trees, j, UNIT * GROWTH ** (rnd - j), remaining):
                     return
                 if trees.winner is not None:
@@ -77,7 +78,9 @@ def grow(trees: Trees, make: Callable[[], object], pdef, limit: float) -> None:
             rnd += 1
     finally:
         trees.solve_time = time.perf_counter() - t0
-        if trees.winner is None:    # every slice's approximate path stays in pdef, which keeps the best first
+        ended = trees.status.getStatus() if trees.status is not None else ob.PlannerStatus.TIMEOUT
+        if trees.winner is None and ended in (ob.PlannerStatus.TIMEOUT, ob.PlannerStatus.APPROXIMATE_SOLUTION):
+            # every slice's approximate path stays in pdef, which keeps the best first
             trees.status = ob.PlannerStatus(ob.PlannerStatus.APPROXIMATE_SOLUTION if pdef.hasSolution()
                                             else ob.PlannerStatus.TIMEOUT)
 
@@ -94,11 +97,11 @@ def _slice(trees: Trees, j: int, budget: int, remaining: float) -> bool:
 
     ptc = ob.plannerOrTerminationCondition(ob.timedPlannerTerminationCondition(remaining),
                                            ob.PlannerTerminationCondition(stop))
-    status = trees.planners[j].solve(ptc)
+    trees.status = trees.planners[j].solve(ptc)
     moved = steps[0] > trees.steps[j]
     trees.steps[j] = steps[0]
-    if status.getStatus() == ob.PlannerStatus.EXACT_SOLUTION:
-        trees.winner, trees.status = j, status
+    if trees.status.getStatus() == ob.PlannerStatus.EXACT_SOLUTION:
+        trees.winner = j
     return moved
 
 
@@ -116,4 +119,4 @@ def result_stats(trees: Trees | None, planner: str) -> dict:
     """A result's restart entries: the trees' stats, {'restarts': False} for a one-tree omplRRT, else none."""
     if trees is not None:
         return trees.stats()
-    return {"restarts": False} if planner in PLANNERS else {}
+    return {"restarts": False} if applies(planner, True) else {}

@@ -754,8 +754,8 @@ def solve_tamp(tampconfig_path: str | Path, *, planner: str | None = None, seed:
     in a replay), else that alternative fails; params: motion-planner parameter overrides (Kautham
     keys, e.g. {"_Simplify Solution": "1"}) on top of the problem file's; restarts False: an omplRRT
     problem grows one tree per query, as Kautham's (motion/restarts.py). Bad input raises a
-    KauthpyError; an unsolvable
-    first task raises UnsolvableTaskError; a search that runs out of budgets returns solved=False.
+    KauthpyError; an unsolvable first task raises UnsolvableTaskError; a search that runs out of
+    budgets returns solved=False.
     """
     t0 = time.perf_counter()
     setup = load_setup(tampconfig_path, actions_dirs, models)
