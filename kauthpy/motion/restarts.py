@@ -60,10 +60,11 @@ def grow(trees: Trees, make: Callable[[], object], pdef, limit: float) -> None:
     trees.steps = [0] * len(trees.planners)
     rnd = 0
     try:
-        while trees.winner is None and time.perf_counter() < deadline:
+        while True:
             for j in range(rnd + 1):
-                if time.perf_counter() >= deadline:
-                    break
+                # the first tree always starts (it holds the start state, as one tree does on a short limit)
+                if (rnd or j) and time.perf_counter() >= deadline:
+                    return
                 if j == len(trees.planners):          # this round's new tree, made only when it runs
                     planner = make()
                     trees.planners.append(planner)
@@ -71,10 +72,8 @@ def grow(trees: Trees, make: Callable[[], object], pdef, limit: float) -> None:
                     planner.setProblemDefinition(pdef)
                     planner.setup()
                 remaining = max(deadline - time.perf_counter(), 1e-6)
-                if not _slice(trees, j, UNIT * GROWTH ** (rnd - j), remaining):
+                if not _slice(trees, j, UNIT * GROWTH ** (rnd - j), remaining) or trees.winner is not None:
                     return
-                if trees.winner is not None:
-                    break
             rnd += 1
     finally:
         trees.solve_time = time.perf_counter() - t0
