@@ -220,7 +220,7 @@ class Kautham:
         if time_limit is not None and (isinstance(time_limit, bool) or not isinstance(time_limit, numbers.Real)
                                        or not 0 < time_limit <= MAX_TIME):
             raise KauthpyError(f"solve: time_limit must be seconds in (0, {MAX_TIME:g}], found {time_limit!r}")
-        if not isinstance(restarts, bool):
+        if not isinstance(restarts, (bool, np.bool_)):
             raise KauthpyError(f"solve: restarts must be True or False, found {restarts!r}")
         self._changed()                                   # a solve that raises leaves no old answer
         # plan() starts from the file's parameters for the file's planner, from defaults for another
