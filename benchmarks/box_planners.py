@@ -24,9 +24,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, corpus_missing, machine, publish  # noqa: E402  (sibling module)
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 PROBLEMS = {
     "s-passage": "Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml",
     "Table_Rooms": "Table_Rooms_R2/OMPL_RRTconnect_table_rooms_R2_ab.xml",
@@ -85,9 +84,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     ap.add_argument("--no-docs", action="store_true", help="print only; leave docs/benchmarks.md alone")
     args = ap.parse_args(argv)
-    if not DEMOS.is_dir():
-        print(f"the Kautham demos are not in {DEMOS}", file=sys.stderr)
-        return 1
+    if corpus_missing():
+        return 2
     seeds = list(range(args.seeds))
     jobs = [(label, planner, seeds, args.bit_time if planner == "omplBITstar" else args.time, {})
             for label in PROBLEMS for planner in PLANNERS]

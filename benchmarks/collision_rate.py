@@ -39,10 +39,9 @@ sys.path.insert(0, str(ROOT))
 from kauthpy.collision.pybullet_world import PybulletWorld  # noqa: E402
 from kauthpy.model.problem import load_problem  # noqa: E402
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, corpus_missing, machine, publish  # noqa: E402  (sibling module)
 
 SHARED = ROOT.parent / "shared"
-DEMOS = SHARED / "kautham-demos" / "demos" / "OMPL_geo_demos"
 MODELS = SHARED / "kautham-demos" / "demos" / "models"
 DOCS = ROOT / "docs" / "benchmarks.md"
 HEADING = "## Collision checking"
@@ -322,8 +321,7 @@ def main(argv=None) -> int:
     ap.add_argument("--no-docs", action="store_true", help="do not update docs/benchmarks.md")
     ap.add_argument("--no-others", action="store_true", help="only UR5, not the other corpus problems")
     args = ap.parse_args(argv)
-    if not (DEMOS / MAIN).is_file():
-        print(f"the Kautham corpus is not at {SHARED}; nothing to measure", file=sys.stderr)
+    if corpus_missing(DEMOS / MAIN):
         return 2
     command = command_line("collision_rate.py", argv)
     with tempfile.TemporaryDirectory() as tmp:

@@ -1,4 +1,4 @@
-"""Shared by the benchmark scripts: the machine's description and docs/benchmarks.md sections."""
+"""Shared by the benchmark scripts: the corpus, the machine's description and docs/benchmarks.md sections."""
 
 from __future__ import annotations
 
@@ -13,6 +13,15 @@ from pathlib import Path
 from kauthpy.fileio import atomic_write_text
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
+DEMOS = Path(__file__).resolve().parents[2] / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
+
+
+def corpus_missing(need: Path = DEMOS) -> bool:
+    """True (and says so on stderr) when the Kautham corpus, or the file of it a script needs, is absent."""
+    if need.exists():
+        return False
+    print(f"the Kautham demos are not in {DEMOS} ({need.name} missing); nothing to measure", file=sys.stderr)
+    return True
 
 
 def machine() -> str:

@@ -29,9 +29,8 @@ from kauthpy.collision.pybullet_world import PybulletWorld  # noqa: E402
 from kauthpy.errors import KauthpyError  # noqa: E402
 from kauthpy.model.problem import load_problem  # noqa: E402
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, corpus_missing, machine, publish  # noqa: E402  (sibling module)
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 HEADING = "## Compiled collision checker"
 
 
@@ -108,9 +107,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--touch", type=float, default=0.0, help="the clearance of both worlds, metres (default 0)")
     ap.add_argument("--no-docs", action="store_true", help="print only; leave docs/benchmarks.md alone")
     args = ap.parse_args(argv)
-    if not DEMOS.is_dir():
-        print(f"error: the corpus is absent ({DEMOS})", file=sys.stderr)
-        return 1
+    if corpus_missing():
+        return 2
     names = args.problems or corpus()
     lines = [HEADING, "",
              f"Machine: {machine()}. Command: `{command_line('fastcheck_agreement.py', argv)}`.", "",

@@ -28,9 +28,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, machine, publish  # noqa: E402  (sibling module)
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 HEADING = "## Loading a problem"
 CORPUS = ("Cube-sPassage_R2/OMPL_RRTconnect_bigcube-s-passage_R2_0.05.xml",
           "UR5/ur5_table.xml",

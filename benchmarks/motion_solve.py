@@ -37,9 +37,8 @@ TREE_ENV = "MOTION_SOLVE_TREE"    # a --baseline worker imports kauthpy from thi
 sys.path.insert(0, os.environ.get(TREE_ENV) or str(ROOT))
 sys.path.insert(1, str(Path(__file__).resolve().parent))
 
-from docsection import machine, write_section  # noqa: E402
+from docsection import DEMOS, corpus_missing, machine, write_section  # noqa: E402
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 HEADING = "## Motion planning: solve time vs Kautham"
 RESOLUTIONS = ("kautham", "default")
 
@@ -259,8 +258,7 @@ def main(argv=None) -> int:
     if args.worker:
         worker(args.worker[0], args.worker[1])
         return 0
-    if not DEMOS.is_dir():
-        print(f"Kautham's corpus is not at {DEMOS}", file=sys.stderr)
+    if corpus_missing():
         return 2
     problems = dict(BENCHMARKS)
     if args.extra:

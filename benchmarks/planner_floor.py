@@ -28,9 +28,8 @@ from kauthpy.model.problem import load_problem  # noqa: E402
 from kauthpy.motion.planner import solve  # noqa: E402
 from kauthpy.planning import motion_problem, planner_params  # noqa: E402
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, corpus_missing, machine, publish  # noqa: E402  (sibling module)
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 HEADING = "## Motion planning: the floor without collision checks"
 PROBLEMS = {"UR5/ur5_table.xml": ("UR5 table RRT", 0.0747),
             "TX90_R6_mobileBase/OMPL_RRTConnect_Staubli_R6_mobileBase_two_columns.xml":
@@ -108,8 +107,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seeds", type=int, default=10, help="seeds per problem (default 10)")
     ap.add_argument("--no-docs", action="store_true", help="do not write docs/benchmarks.md")
     args = ap.parse_args(argv)
-    if not DEMOS.is_dir():
-        print(f"the Kautham corpus is not at {DEMOS}; nothing to measure", file=sys.stderr)
+    if corpus_missing():
         return 2
     command = command_line("planner_floor.py", argv)
     results = {name: measure(name, args.seeds) for name in PROBLEMS}

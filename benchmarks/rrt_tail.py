@@ -28,9 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from docsection import command_line, machine, publish  # noqa: E402  (sibling module)
+from docsection import DEMOS, command_line, corpus_missing, machine, publish  # noqa: E402  (sibling module)
 
-DEMOS = ROOT.parent / "shared" / "kautham-demos" / "demos" / "OMPL_geo_demos"
 PROBLEM = "UR5/ur5_table.xml"
 HEADING = "## UR5 RRT: the seeds that miss"
 PLOT = ROOT / "docs" / "img" / "ur5_rrt_tail.png"
@@ -113,9 +112,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--plot", type=Path, default=None, metavar="PNG",
                     help=f"write the plot here (default: {PLOT.relative_to(ROOT)}, none with --no-docs)")
     args = ap.parse_args(argv)
-    if not (DEMOS / PROBLEM).is_file():
-        print(f"the Kautham demos are not in {DEMOS}", file=sys.stderr)
-        return 1
+    if corpus_missing(DEMOS / PROBLEM):
+        return 2
     def jobs(limit, restarts):
         return [(list(range(k, args.seeds, args.workers)), limit, restarts) for k in range(args.workers)]
 
